@@ -1,0 +1,763 @@
+// Copyright (c) 2026 The CGAL Surface_mesh_geodesic_Delaunay project authors.
+// This file is part of the CGAL Surface_mesh_geodesic_Delaunay package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_XIN_WANG_PROPAGATION_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_XIN_WANG_PROPAGATION_H
+
+// Multi-source exact polyhedral geodesics: the Xin-Wang improvement of the
+// Chen-Han algorithm ("ICH"):
+//   S.-Q. Xin, G.-J. Wang. Improving Chen and Han's algorithm on the discrete
+//   geodesic problem. ACM Trans. Graph. 28(4), 2009.
+//   J. Chen, Y. Han. Shortest paths on a polyhedron. SoCG 1990.
+// Windows are processed in order of their smallest distance (priority queue);
+// "one angle, one split" and the vertex-distance filter prune the rest.
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+namespace internal {
+
+/// A point on the intrinsic mesh, as met along a traced shortest path.
+struct Surface_point
+{
+  enum Kind { VERTEX, EDGE, FACE } kind;
+  Index element;     // vertex, halfedge, or face
+  double a = 0, b = 0, c = 0; // EDGE: `a` = parameter in [0,1] from source(h) to target(h);
+                              // FACE: barycentric weights (a,b,c) of the face's corners 0,1,2
+};
+
+class Xin_Wang_propagation
+{
+  static constexpr double infinity = std::numeric_limits<double>::infinity();
+  // relative slack used when comparing path lengths: windows within it of a
+  // competitor are kept (pruning them could only lose exactness)
+  static constexpr double rel_eps = 1e-12;
+
+  struct Window
+  {
+    double b0, b1;   // covered interval on the halfedge, 0 <= b0 <= b1 <= length
+    double sx, sy;   // unfolded (pseudo-)source image in the halfedge frame, sy <= 0
+    double sigma;    // distance at the (pseudo-)source
+    Index halfedge;  // the window propagates into face(halfedge)
+    Index label;     // index of the original source
+    Index parent;    // parent window, or null_index when emitted by a (pseudo-)source
+    Index origin;    // pseudo-source vertex when parent == null_index (null for a face source)
+  };
+
+  struct Event
+  {
+    double key;
+    Index id;  // window id, or vertex | vertex_bit
+    bool operator>(const Event& o) const { return key > o.key || (key == o.key && id > o.id); }
+  };
+  static constexpr Index vertex_bit = Index(1) << 31;
+
+  struct Face_source { Index face; double w[3]; Index label; };
+
+public:
+  struct Statistics
+  {
+    std::size_t windows_created = 0;
+    std::size_t windows_propagated = 0;
+    std::size_t pseudo_sources = 0;
+    std::size_t max_queue_size = 0;
+    std::size_t max_live_windows = 0;
+  };
+
+  explicit Xin_Wang_propagation(const Intrinsic_mesh& mesh)
+    : m_mesh(mesh),
+      m_dist(mesh.number_of_vertices(), infinity),
+      m_label(mesh.number_of_vertices(), null_index),
+      m_best_apex(mesh.number_of_halfedges(), std::make_pair(infinity, 0.))
+  {
+    if(mesh.number_of_vertices() >= std::size_t(vertex_bit))
+      throw std::length_error("Xin_Wang_propagation: too many vertices");
+  }
+
+  const Intrinsic_mesh& mesh() const { return m_mesh; }
+
+  // ---------------------------------------------------------------- set-up
+
+  /// forgets sources, bounds and results; cost proportional to the last run
+  void clear()
+  {
+    reset_results();
+    m_vertex_sources.clear();
+    m_face_sources.clear();
+    m_targets.clear();
+    m_max_distance = infinity;
+  }
+
+  void add_vertex_source(Index v, Index label)
+  {
+    if(v >= m_mesh.number_of_vertices())
+      throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
+    m_vertex_sources.emplace_back(v, label);
+    m_dirty = true;
+  }
+
+  /// `w` are barycentric weights of the corners 0,1,2 of face `f`; points on
+  /// edges and at corners are allowed.
+  void add_face_source(Index f, double w0, double w1, double w2, Index label)
+  {
+    if(f >= m_mesh.number_of_faces())
+      throw std::invalid_argument("exact geodesics: source face is not a face of the mesh");
+    const double s = w0 + w1 + w2;
+    if(!(std::isfinite(w0) && std::isfinite(w1) && std::isfinite(w2)) ||
+       w0 < -1e-9 || w1 < -1e-9 || w2 < -1e-9 || std::abs(s - 1) > 1e-9)
+      throw std::invalid_argument("exact geodesics: barycentric coordinates of a source must be "
+                                  "non-negative and sum to 1");
+    Face_source fs{f, {std::max(w0, 0.) / s, std::max(w1, 0.) / s, std::max(w2, 0.) / s}, label};
+    m_face_sources.push_back(fs);
+    m_dirty = true;
+  }
+
+  /// vertices farther than `r` get +infinity; the run stops there
+  void set_max_distance(double r)
+  {
+    if(!(r >= 0)) throw std::invalid_argument("exact geodesics: the stop radius must be >= 0");
+    m_max_distance = r;
+    m_dirty = true;
+  }
+
+  /// stop as soon as the distances of all these vertices are final
+  void set_target_vertices(std::vector<Index> targets)
+  {
+    for(Index t : targets)
+      if(t >= m_mesh.number_of_vertices())
+        throw std::invalid_argument("exact geodesics: target vertex is not a vertex of the mesh");
+    m_targets = std::move(targets);
+    m_dirty = true;
+  }
+
+  /// keep all useful windows, for point queries and path tracing
+  void set_keep_windows(bool b) { m_keep_windows = b; m_dirty = true; }
+
+  bool has_sources() const { return !m_vertex_sources.empty() || !m_face_sources.empty(); }
+
+  // ---------------------------------------------------------------- run
+
+  void propagate()
+  {
+    if(!has_sources())
+      throw std::invalid_argument("exact geodesics: the set of sources is empty");
+    reset_results();
+    m_stats = Statistics();
+    for(const auto& vs : m_vertex_sources) {
+      relax_vertex(vs.first, 0., vs.second, null_index);
+      push_vertex_event(vs.first, 0.);  // sources emit even when not saddles
+    }
+    for(const Face_source& fs : m_face_sources) seed_face_source(fs);
+
+    double stop_key = infinity;
+    Target_tracker targets(m_targets);
+    while(!m_queue.empty()) {
+      const Event e = m_queue.top();
+      if(e.key > m_max_distance) { stop_key = m_max_distance; break; }
+      if(!targets.empty() && targets.all_final(e.key, m_dist)) { stop_key = e.key; break; }
+      m_queue.pop();
+      if(e.id & vertex_bit) {
+        const Index v = e.id & ~vertex_bit;
+        if(e.key == m_dist[v]) process_vertex(v);
+      } else {
+        process_window(e.id);
+      }
+    }
+    // what was not settled is not reported
+    if(stop_key < infinity) {
+      for(Index v : m_touched_vertices)
+        if(!(m_dist[v] <= stop_key)) { m_dist[v] = infinity; m_label[v] = null_index; }
+      while(!m_queue.empty()) {
+        const Event e = m_queue.top(); m_queue.pop();
+        if(!(e.id & vertex_bit)) release(e.id);
+      }
+    }
+    m_stop_key = stop_key;
+    if(m_keep_windows) index_windows_by_halfedge();
+    m_dirty = false;
+  }
+
+  bool is_up_to_date() const { return !m_dirty; }
+
+  // ---------------------------------------------------------------- results
+
+  double distance(Index v) const { return m_dist[v]; }
+  Index nearest_source(Index v) const { return m_label[v]; }
+  const std::vector<double>& distances() const { return m_dist; }
+  const std::vector<Index>& nearest_sources() const { return m_label; }
+  const std::vector<Index>& touched_vertices() const { return m_touched_vertices; }
+  const Statistics& statistics() const { return m_stats; }
+  bool windows_kept() const { return m_keep_windows && !m_dirty; }
+
+  /// distance and nearest source of the point with barycentric weights `w` in
+  /// face `f`; needs kept windows
+  std::pair<double, Index> point_distance(Index f, const double w[3]) const
+  {
+    Best b = best_at_face_point(f, w);
+    return std::make_pair(b.dist, b.label);
+  }
+
+  /// the shortest path from the face point back to its nearest source (first
+  /// element: the query point, last: the source); needs kept windows
+  std::vector<Surface_point> trace_back(Index f, const double w[3]) const
+  {
+    std::vector<Surface_point> path;
+    Best b = best_at_face_point(f, w);
+    Surface_point q{Surface_point::FACE, f, w[0], w[1], w[2]};
+    path.push_back(q);
+    if(b.dist == infinity) return {};
+    double px, py;
+    face_point_in_frame(f, w, 3 * f, px, py);
+    follow(b, 3 * f, px, py, path);
+    return path;
+  }
+
+  std::vector<Surface_point> trace_back_from_vertex(Index v) const
+  {
+    std::vector<Surface_point> path;
+    if(m_dist[v] == infinity) return path;
+    path.push_back(Surface_point{Surface_point::VERTEX, v});
+    follow_vertex(v, path);
+    return path;
+  }
+
+private:
+  // ------------------------------------------------------------ utilities
+
+  struct Target_tracker
+  {
+    const std::vector<Index>& targets;
+    double cached_max = -1;
+    explicit Target_tracker(const std::vector<Index>& t) : targets(t) {}
+    bool empty() const { return targets.empty(); }
+    // all targets are final once the smallest queued key reaches their distances
+    bool all_final(double key, const std::vector<double>& dist)
+    {
+      if(cached_max >= 0 && key < cached_max) return false;
+      cached_max = 0;
+      for(Index t : targets) cached_max = std::max(cached_max, dist[t]);
+      return key >= cached_max;
+    }
+  };
+
+  void reset_results()
+  {
+    for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
+    m_touched_vertices.clear();
+    for(Index h : m_touched_halfedges) m_best_apex[h] = std::make_pair(infinity, 0.);
+    m_touched_halfedges.clear();
+    m_windows.clear();
+    m_free.clear();
+    m_kept.clear();
+    m_vertex_parent.clear();
+    m_halfedge_window_begin.clear();
+    m_halfedge_windows.clear();
+    m_queue = decltype(m_queue)();
+    m_live = 0;
+  }
+
+  Index allocate(const Window& w)
+  {
+    ++m_stats.windows_created;
+    ++m_live;
+    m_stats.max_live_windows = std::max(m_stats.max_live_windows, m_live);
+    if(!m_free.empty()) {
+      Index id = m_free.back(); m_free.pop_back();
+      m_windows[id] = w;
+      return id;
+    }
+    if(m_windows.size() >= std::size_t(vertex_bit))
+      throw std::length_error("exact geodesics: too many windows");
+    m_windows.push_back(w);
+    return Index(m_windows.size() - 1);
+  }
+
+  void release(Index id)
+  {
+    --m_live;
+    if(!m_keep_windows) m_free.push_back(id);
+  }
+
+  void push(double key, Index id)
+  {
+    m_queue.push(Event{key, id});
+    m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_queue.size());
+  }
+
+  void push_vertex_event(Index v, double d)
+  {
+    if(d > m_max_distance) return;
+    push(d, v | vertex_bit);
+  }
+
+  // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
+  bool relax_vertex(Index v, double d, Index label, Index provider)
+  {
+    if(!(d < m_dist[v])) return false;
+    if(m_dist[v] == infinity) m_touched_vertices.push_back(v);
+    m_dist[v] = d;
+    m_label[v] = label;
+    if(m_keep_windows) {
+      if(m_vertex_parent.empty()) m_vertex_parent.assign(m_mesh.number_of_vertices(), null_index);
+      m_vertex_parent[v] = provider;
+    }
+    return true;
+  }
+
+  static double window_key(const Window& w)
+  {
+    const double dx = w.sx < w.b0 ? w.b0 - w.sx : (w.sx > w.b1 ? w.sx - w.b1 : 0.);
+    return w.sigma + std::sqrt(dx * dx + w.sy * w.sy);
+  }
+
+  static bool longer(double a, double b) { return a > b * (1 + rel_eps) + 1e-300; }
+
+  // Xin-Wang filter on the two endpoints of the window's own edge: the window
+  // distance minus the distance from an edge endpoint changes monotonically
+  // along the edge, so testing the far end of the interval suffices.
+  bool dominated_by_edge_ends(const Window& w) const
+  {
+    const Index h = w.halfedge;
+    const double L = m_mesh.length(h);
+    const double dA = w.sigma + std::hypot(w.b0 - w.sx, w.sy);
+    const double dB = w.sigma + std::hypot(w.b1 - w.sx, w.sy);
+    return longer(dB, m_dist[m_mesh.source(h)] + w.b1) ||
+           longer(dA, m_dist[m_mesh.target(h)] + (L - w.b0));
+  }
+
+  // The apex c of the face ahead offers D(c) + |cp| at every point p of the
+  // interval.  f(p) = |sp| - |cp| has at most one critical point on the edge
+  // line (where the rays from s and from c meet it at the same angle), so its
+  // minimum over the interval is at an end or there.
+  bool dominated_by_apex(const Window& w) const
+  {
+    const Index h = w.halfedge;
+    const double dc = m_dist[m_mesh.apex(h)];
+    if(dc == infinity) return false;
+    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
+    const double sy = -w.sy;
+    auto dominated_at = [&](double p) {
+      const double ours = w.sigma + std::hypot(p - w.sx, sy);
+      return longer(ours, dc + std::hypot(p - cx, cy));
+    };
+    if(!dominated_at(w.b0) || !dominated_at(w.b1)) return false;
+    if(cy != sy) {
+      const double p = (w.sx * cy - cx * sy) / (cy - sy);
+      if(p > w.b0 && p < w.b1 && !dominated_at(p)) return false;
+    }
+    return true;
+  }
+
+  // ------------------------------------------------------------ seeding
+
+  void emit_from_vertex(Index v, double d, Index label)
+  {
+    // relax the neighbours along edges, and put a window over each opposite edge
+    for(const Index* it = m_mesh.outgoing_begin(v); it != m_mesh.outgoing_end(v); ++it) {
+      const Index h = *it;
+      const Index u = m_mesh.target(h);
+      if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit) && m_mesh.is_saddle(u))
+        push_vertex_event(u, m_dist[u]);
+      const Index hp = Intrinsic_mesh::prev(h);
+      if(m_mesh.opposite(hp) == null_index) { // border edge into v: its other end is no target of v's outgoing
+        const Index w = m_mesh.source(hp);
+        if(relax_vertex(w, d + m_mesh.length(hp), label, v | vertex_bit) && m_mesh.is_saddle(w))
+          push_vertex_event(w, m_dist[w]);
+      }
+      if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) continue;
+      const Index e = Intrinsic_mesh::next(h);   // edge opposite v in this face
+      const Index g = m_mesh.opposite(e);
+      if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
+      const double Lg = m_mesh.length(g);
+      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v};
+      offer(w);
+    }
+  }
+
+  // Windows of a source point with weights `wt` in face `f`, over every edge
+  // of `f` that does not contain the point; a point on an edge also seeds the
+  // face across that edge.
+  void seed_face_source(const Face_source& fs)
+  {
+    int zeros = 0, nonzero = -1;
+    for(int i = 0; i < 3; ++i) { if(fs.w[i] == 0) ++zeros; else nonzero = i; }
+    if(zeros == 2) { // at a corner
+      const Index v = m_mesh.source(3 * fs.face + Index(nonzero));
+      relax_vertex(v, 0., fs.label, null_index);
+      push_vertex_event(v, 0.);
+      return;
+    }
+    seed_point_in_face(fs.face, fs.w, fs.label, true);
+  }
+
+  void seed_point_in_face(Index f, const double wt[3], Index label, bool cross_edges)
+  {
+    // vertex distances
+    double px, py;
+    face_point_in_frame(f, wt, 3 * f, px, py);
+    const double L0 = m_mesh.length(3 * f);
+    const double cx[3] = {0., L0, m_mesh.apex_x(3 * f)}, cy[3] = {0., 0., m_mesh.apex_y(3 * f)};
+    for(int i = 0; i < 3; ++i) {
+      const Index v = m_mesh.source(3 * f + Index(i));
+      if(relax_vertex(v, std::hypot(px - cx[i], py - cy[i]), label, null_index) && m_mesh.is_saddle(v))
+        push_vertex_event(v, m_dist[v]);
+    }
+    if(m_mesh.is_degenerate_face(f)) return;
+    for(int i = 0; i < 3; ++i) {
+      const Index h = 3 * f + Index(i);
+      const double w_apex = wt[(i + 2) % 3];
+      if(w_apex == 0) { // the point lies on this edge
+        const Index g = m_mesh.opposite(h);
+        if(cross_edges && g != null_index) {
+          const double t = wt[(i + 1) % 3];    // parameter from source(h) to target(h)
+          double wg[3] = {0, 0, 0};
+          const int j = int(g % 3);            // g runs from target(h) to source(h)
+          wg[j] = t; wg[(j + 1) % 3] = 1 - t;
+          seed_point_in_face(Intrinsic_mesh::face(g), wg, label, false);
+        }
+        continue;
+      }
+      const Index g = m_mesh.opposite(h);
+      if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
+      double hx, hy;
+      face_point_in_frame(f, wt, h, hx, hy);
+      const double Lg = m_mesh.length(g);
+      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index};
+      offer(w);
+    }
+  }
+
+  // coordinates of the face point in the frame of halfedge `h` of face `f`
+  void face_point_in_frame(Index f, const double wt[3], Index h, double& x, double& y) const
+  {
+    const int i = int(h - 3 * f);
+    const double wt_target = wt[(i + 1) % 3], wt_apex = wt[(i + 2) % 3];
+    x = wt_target * m_mesh.length(h) + wt_apex * m_mesh.apex_x(h);
+    y = wt_apex * m_mesh.apex_y(h);
+  }
+
+  // ------------------------------------------------------------ propagation
+
+  void offer(const Window& w)
+  {
+    const double L = m_mesh.length(w.halfedge);
+    if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0) || dominated_by_edge_ends(w) || dominated_by_apex(w)) return;
+    const double key = window_key(w);
+    if(key > m_max_distance) return;
+    push(key, allocate(w));
+  }
+
+  void process_vertex(Index v)
+  {
+    ++m_stats.pseudo_sources;
+    emit_from_vertex(v, m_dist[v], m_label[v]);
+  }
+
+  void process_window(Index id)
+  {
+    const Window w = m_windows[id];
+    const Index h = w.halfedge;
+    if(dominated_by_edge_ends(w) || dominated_by_apex(w)) { release(id); return; }
+    ++m_stats.windows_propagated;
+    if(m_keep_windows) m_kept.push_back(id);
+    else release(id);
+
+    const double L = m_mesh.length(h);
+    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
+    // where the ray from the image through the apex meets the edge
+    const double xs = w.sx + (cx - w.sx) * (-w.sy) / (cy - w.sy);
+    bool left = xs > w.b0, right = xs < w.b1;
+    if(left && right) {
+      const double dc = w.sigma + std::hypot(cx - w.sx, cy - w.sy);
+      std::pair<double, double>& best = m_best_apex[h];
+      if(best.first == infinity) m_touched_halfedges.push_back(h);
+      if(dc < best.first && longer(best.first, dc)) {  // a clearly better window: it may split
+        best = std::make_pair(dc, xs);
+        const Index c = m_mesh.apex(h);
+        if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
+          push_vertex_event(c, dc);
+      } else {
+        // One angle, one split: a window reaching the apex later than the
+        // recorded one keeps only the child on its own side of the winner's ray.
+        if(xs < best.second) right = false; else left = false;
+      }
+    }
+    if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
+    if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
+  }
+
+  // Child of `w` over the face edge `e` (prev(h): apex -> source(h), or next(h):
+  // target(h) -> apex), re-expressed on the halfedge across it.
+  void make_child(const Window& w, Index id, Index e, double xs, bool is_left,
+                  double L, double cx, double cy)
+  {
+    const Index g = m_mesh.opposite(e);
+    if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) return;
+    const double Lg = m_mesh.length(g);
+    // frame of g: origin at source(g), x towards target(g)
+    double ox, oy, ux, uy;
+    if(is_left) { ox = 0; oy = 0; ux = cx / Lg; uy = cy / Lg; }             // g: source(h) -> apex
+    else { ox = cx; oy = cy; ux = (L - cx) / Lg; uy = -cy / Lg; }            // g: apex -> target(h)
+    auto to_g = [&](double x, double y, double& X, double& Y) {
+      const double dx = x - ox, dy = y - oy;
+      X = dx * ux + dy * uy;
+      Y = ux * dy - uy * dx;
+    };
+    double sX, sY;
+    to_g(w.sx, w.sy, sX, sY);
+    if(sY > 0) sY = 0;
+    // where the ray from the image through the edge point (b,0) meets g's line
+    auto hit = [&](double b) {
+      double qX, qY;
+      to_g(b, 0., qX, qY);
+      const double den = qY - sY;
+      if(!(den > 0)) return qX;
+      return sX + (qX - sX) * (-sY) / den;
+    };
+    double b0, b1;
+    if(is_left) { b0 = hit(w.b0); b1 = (w.b1 < xs) ? hit(w.b1) : Lg; }
+    else { b0 = (w.b0 > xs) ? hit(w.b0) : 0.; b1 = hit(w.b1); }
+    b0 = std::max(0., std::min(Lg, b0));
+    b1 = std::max(0., std::min(Lg, b1));
+    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index};
+    offer(c);
+  }
+
+  // ------------------------------------------------------------ queries
+
+  void index_windows_by_halfedge()
+  {
+    const std::size_t nh = m_mesh.number_of_halfedges();
+    m_halfedge_window_begin.assign(nh + 1, 0);
+    for(Index id : m_kept) ++m_halfedge_window_begin[m_windows[id].halfedge + 1];
+    for(std::size_t h = 0; h < nh; ++h) m_halfedge_window_begin[h + 1] += m_halfedge_window_begin[h];
+    m_halfedge_windows.resize(m_kept.size());
+    std::vector<Index> fill(m_halfedge_window_begin.begin(), m_halfedge_window_begin.end() - 1);
+    for(Index id : m_kept) m_halfedge_windows[fill[m_windows[id].halfedge]++] = id;
+  }
+
+  struct Best
+  {
+    double dist = infinity;
+    Index label = null_index;
+    enum Via { NONE, WINDOW, VERTEX, SOURCE } via = NONE;
+    Index element = null_index;  // window id, vertex, or face source position
+  };
+
+  Best best_at_face_point(Index f, const double w[3]) const
+  {
+    if(!windows_kept())
+      throw std::logic_error("exact geodesics: point queries need a propagation that keeps its windows");
+    if(f >= m_mesh.number_of_faces())
+      throw std::invalid_argument("exact geodesics: query face is not a face of the mesh");
+    Best best;
+    double px, py;
+    face_point_in_frame(f, w, 3 * f, px, py);
+    const double L0 = m_mesh.length(3 * f);
+    const double cx[3] = {0., L0, m_mesh.apex_x(3 * f)}, cy[3] = {0., 0., m_mesh.apex_y(3 * f)};
+    for(int i = 0; i < 3; ++i) {
+      const Index v = m_mesh.source(3 * f + Index(i));
+      const double d = m_dist[v] + std::hypot(px - cx[i], py - cy[i]);
+      if(d < best.dist) { best.dist = d; best.label = m_label[v]; best.via = Best::VERTEX; best.element = v; }
+    }
+    // sources inside this face (or on its edges, seen from this face)
+    for(std::size_t k = 0; k < m_face_sources.size(); ++k) {
+      const Face_source& fs = m_face_sources[k];
+      double sx, sy;
+      if(!face_source_in_face(fs, f, sx, sy)) continue;
+      const double d = std::hypot(px - sx, py - sy);
+      if(d < best.dist) { best.dist = d; best.label = fs.label; best.via = Best::SOURCE; best.element = Index(k); }
+    }
+    for(int i = 0; i < 3; ++i) {
+      const Index h = 3 * f + Index(i);
+      double qx, qy;
+      face_point_in_frame(f, w, h, qx, qy);
+      for(Index k = m_halfedge_window_begin[h]; k < m_halfedge_window_begin[h + 1]; ++k) {
+        const Window& win = m_windows[m_halfedge_windows[k]];
+        const double den = qy - win.sy;
+        if(!(den > 0)) continue;
+        const double x = win.sx + (qx - win.sx) * (-win.sy) / den;  // crossing of the edge
+        if(x < win.b0 - 1e-12 * m_mesh.length(h) || x > win.b1 + 1e-12 * m_mesh.length(h)) continue;
+        const double d = win.sigma + std::hypot(qx - win.sx, qy - win.sy);
+        if(d < best.dist) {
+          best.dist = d; best.label = win.label; best.via = Best::WINDOW; best.element = m_halfedge_windows[k];
+        }
+      }
+    }
+    return best;
+  }
+
+  // position (in the frame of halfedge 3f) of a face source if it lies in face f
+  bool face_source_in_face(const Face_source& fs, Index f, double& x, double& y) const
+  {
+    if(fs.face == f) { face_point_in_frame(f, fs.w, 3 * f, x, y); return true; }
+    // on an edge shared with f?
+    for(int i = 0; i < 3; ++i) {
+      if(fs.w[(i + 2) % 3] != 0) continue;
+      const Index h = 3 * fs.face + Index(i);
+      const Index g = m_mesh.opposite(h);
+      if(g == null_index || Intrinsic_mesh::face(g) != f) continue;
+      const double t = fs.w[(i + 1) % 3];
+      double wg[3] = {0, 0, 0};
+      const int j = int(g % 3);
+      wg[j] = t; wg[(j + 1) % 3] = 1 - t;
+      face_point_in_frame(f, wg, 3 * f, x, y);
+      return true;
+    }
+    return false;
+  }
+
+  // continue a path at the point (px,py) in the frame of halfedge h0 of face f
+  void follow(const Best& b, Index h0, double px, double py, std::vector<Surface_point>& path) const
+  {
+    if(b.via == Best::VERTEX) {
+      path.push_back(Surface_point{Surface_point::VERTEX, b.element});
+      follow_vertex(b.element, path);
+    } else if(b.via == Best::SOURCE) {
+      const Face_source& fs = m_face_sources[b.element];
+      path.push_back(Surface_point{Surface_point::FACE, fs.face, fs.w[0], fs.w[1], fs.w[2]});
+    } else if(b.via == Best::WINDOW) {
+      // express the point in the window's frame
+      const Window& win = m_windows[b.element];
+      const Index f = Intrinsic_mesh::face(h0);
+      double wt[3];
+      barycentric_in_face(f, h0, px, py, wt);
+      double qx, qy;
+      face_point_in_frame(f, wt, win.halfedge, qx, qy);
+      follow_window(b.element, qx, qy, path);
+    }
+  }
+
+  void barycentric_in_face(Index f, Index h, double x, double y, double wt[3]) const
+  {
+    // frame of h: source (0,0), target (L,0), apex (ax,ay)
+    const int i = int(h - 3 * f);
+    const double L = m_mesh.length(h), ax = m_mesh.apex_x(h), ay = m_mesh.apex_y(h);
+    const double wa = ay > 0 ? y / ay : 0.;
+    const double wtg = L > 0 ? (x - wa * ax) / L : 0.;
+    wt[(i + 2) % 3] = wa;
+    wt[(i + 1) % 3] = wtg;
+    wt[i] = 1 - wa - wtg;
+  }
+
+  // the path arrives at (qx,qy) (frame of the window's halfedge, inside its face)
+  // along a ray of window `id`; walk back to the source
+  void follow_window(Index id, double qx, double qy, std::vector<Surface_point>& path) const
+  {
+    std::size_t guard = 0;
+    while(true) {
+      if(++guard > 4 * m_windows.size() + 16)
+        throw std::runtime_error("exact geodesics: path tracing did not terminate");
+      const Window& win = m_windows[id];
+      const Index h = win.halfedge;
+      const double L = m_mesh.length(h);
+      const double den = qy - win.sy;
+      double x = den > 0 ? win.sx + (qx - win.sx) * (-win.sy) / den : win.sx;
+      x = std::max(0., std::min(L, x));
+      // crossing point on the edge, reported on the halfedge across (the parent's side)
+      if(win.parent == null_index) {
+        if(win.sy < 0 || (x > 0 && x < L)) // skip when the crossing is the source itself
+          path.push_back(Surface_point{Surface_point::EDGE, h, L > 0 ? x / L : 0.});
+        if(win.origin != null_index) {
+          path.push_back(Surface_point{Surface_point::VERTEX, win.origin});
+          follow_vertex(win.origin, path);
+        } else {
+          // a face source: the one whose image this is
+          const Face_source* fs = nullptr;
+          for(const Face_source& s : m_face_sources) if(s.label == win.label) { fs = &s; }
+          if(fs) path.push_back(Surface_point{Surface_point::FACE, fs->face, fs->w[0], fs->w[1], fs->w[2]});
+        }
+        return;
+      }
+      path.push_back(Surface_point{Surface_point::EDGE, h, L > 0 ? x / L : 0.});
+      // the point (x,0) of h is the point (L-x, 0) of the opposite halfedge, an edge of the parent's face
+      const Index g = m_mesh.opposite(h);
+      const Window& par = m_windows[win.parent];
+      const Index f = Intrinsic_mesh::face(g);
+      double wt[3] = {0, 0, 0};
+      const int j = int(g - 3 * f);
+      const double t = L > 0 ? (L - x) / L : 0.;  // from source(g)
+      wt[j] = 1 - t; wt[(j + 1) % 3] = t;
+      face_point_in_frame(f, wt, par.halfedge, qx, qy);
+      id = win.parent;
+    }
+  }
+
+  void follow_vertex(Index v, std::vector<Surface_point>& path) const
+  {
+    std::size_t guard = 0;
+    while(true) {
+      if(++guard > m_mesh.number_of_vertices() + 16)
+        throw std::runtime_error("exact geodesics: path tracing did not terminate");
+      const Index p = m_vertex_parent.empty() ? null_index : m_vertex_parent[v];
+      if(p == null_index) {
+        // a vertex source, or a vertex of a face holding a source point
+        for(const Face_source& s : m_face_sources) {
+          if(s.label != m_label[v]) continue;
+          bool incident = false;
+          for(int i = 0; i < 3; ++i) incident = incident || m_mesh.source(3 * s.face + Index(i)) == v;
+          if(incident && m_dist[v] > 0)
+            path.push_back(Surface_point{Surface_point::FACE, s.face, s.w[0], s.w[1], s.w[2]});
+          if(incident) return;
+        }
+        return;
+      }
+      if(p & vertex_bit) {
+        v = p & ~vertex_bit;
+        path.push_back(Surface_point{Surface_point::VERTEX, v});
+        continue;
+      }
+      // apex of the window's face
+      const Window& win = m_windows[p];
+      follow_window(p, m_mesh.apex_x(win.halfedge), m_mesh.apex_y(win.halfedge), path);
+      return;
+    }
+  }
+
+  // ------------------------------------------------------------ data
+
+  const Intrinsic_mesh& m_mesh;
+  std::vector<std::pair<Index, Index> > m_vertex_sources;  // (vertex, label)
+  std::vector<Face_source> m_face_sources;
+  std::vector<Index> m_targets;
+  double m_max_distance = infinity;
+  double m_stop_key = infinity;
+  bool m_keep_windows = false;
+  bool m_dirty = true;
+
+  std::vector<double> m_dist;
+  std::vector<Index> m_label;
+  std::vector<Index> m_touched_vertices;
+  std::vector<std::pair<double, double> > m_best_apex;  // per halfedge: (apex distance, x of its ray)
+  std::vector<Index> m_touched_halfedges;
+
+  std::vector<Window> m_windows;
+  std::vector<Index> m_free;
+  std::vector<Index> m_kept;
+  std::vector<Index> m_vertex_parent;
+  std::vector<Index> m_halfedge_window_begin, m_halfedge_windows;
+  std::priority_queue<Event, std::vector<Event>, std::greater<Event> > m_queue;
+  std::size_t m_live = 0;
+  Statistics m_stats;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_XIN_WANG_PROPAGATION_H
