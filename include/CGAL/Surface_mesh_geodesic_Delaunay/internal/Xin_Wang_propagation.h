@@ -57,12 +57,13 @@ class Xin_Wang_propagation
     Index label;     // index of the original source
     Index parent;    // parent window, or null_index when emitted by a (pseudo-)source
     Index origin;    // pseudo-source vertex when parent == null_index (null for a face source)
+    Index next;      // next pending window on the same halfedge (EDGE_BATCHED)
   };
 
   struct Event
   {
     double key;
-    Index id;  // window id, or vertex | vertex_bit
+    Index id;  // window id (ICH) or halfedge id (EDGE_BATCHED), or vertex | vertex_bit
     bool operator>(const Event& o) const { return key > o.key || (key == o.key && id > o.id); }
   };
   static constexpr Index vertex_bit = Index(1) << 31;
@@ -70,6 +71,13 @@ class Xin_Wang_propagation
   struct Face_source { Index face; double w[3]; Index label; };
 
 public:
+  /// ICH: one queue entry per window, in order of the window's smallest
+  /// distance (Xin-Wang).  EDGE_BATCHED: the same windows, rules and filters,
+  /// but the windows waiting on a halfedge are propagated together when the
+  /// smallest of them is the smallest in the queue, so that they can be
+  /// trimmed against each other and the queue holds halfedges, not windows.
+  enum Algorithm { ICH, EDGE_BATCHED };
+
   struct Statistics
   {
     std::size_t windows_created = 0;
@@ -83,7 +91,10 @@ public:
     : m_mesh(mesh),
       m_dist(mesh.number_of_vertices(), infinity),
       m_label(mesh.number_of_vertices(), null_index),
-      m_best_apex(mesh.number_of_halfedges(), std::make_pair(infinity, 0.))
+      m_best_apex(mesh.number_of_halfedges(), std::make_pair(infinity, 0.)),
+      m_pending_head(mesh.number_of_halfedges(), null_index),
+      m_pending_key(mesh.number_of_halfedges(), infinity),
+      m_halfedge_touched(mesh.number_of_halfedges(), 0)
   {
     if(mesh.number_of_vertices() >= std::size_t(vertex_bit))
       throw std::length_error("Xin_Wang_propagation: too many vertices");
@@ -148,6 +159,10 @@ public:
   /// keep all useful windows, for point queries and path tracing
   void set_keep_windows(bool b) { m_keep_windows = b; m_dirty = true; }
 
+  /// the propagation scheme (default: EDGE_BATCHED, the fastest); both are exact
+  void set_algorithm(Algorithm a) { m_algorithm = a; m_dirty = true; }
+  Algorithm algorithm() const { return m_algorithm; }
+
   bool has_sources() const { return !m_vertex_sources.empty() || !m_face_sources.empty(); }
 
   // ---------------------------------------------------------------- run
@@ -174,17 +189,28 @@ public:
       if(e.id & vertex_bit) {
         const Index v = e.id & ~vertex_bit;
         if(e.key == m_dist[v]) process_vertex(v);
-      } else {
+      } else if(m_algorithm == ICH) {
         process_window(e.id);
+      } else {
+        process_halfedge(e.id, e.key);
       }
     }
     // what was not settled is not reported
     if(stop_key < infinity) {
       for(Index v : m_touched_vertices)
         if(!(m_dist[v] <= stop_key)) { m_dist[v] = infinity; m_label[v] = null_index; }
-      while(!m_queue.empty()) {
-        const Event e = m_queue.top(); m_queue.pop();
-        if(!(e.id & vertex_bit)) release(e.id);
+      if(m_algorithm == ICH) {
+        while(!m_queue.empty()) {
+          const Event e = m_queue.top(); m_queue.pop();
+          if(!(e.id & vertex_bit)) release(e.id);
+        }
+      } else {
+        for(Index h : m_touched_halfedges) {
+          for(Index id = m_pending_head[h]; id != null_index; id = m_windows[id].next) release(id);
+          m_pending_head[h] = null_index;
+          m_pending_key[h] = infinity;
+        }
+        m_queue = decltype(m_queue)();
       }
     }
     m_stop_key = stop_key;
@@ -259,7 +285,12 @@ private:
   {
     for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
     m_touched_vertices.clear();
-    for(Index h : m_touched_halfedges) m_best_apex[h] = std::make_pair(infinity, 0.);
+    for(Index h : m_touched_halfedges) {
+      m_best_apex[h] = std::make_pair(infinity, 0.);
+      m_pending_head[h] = null_index;
+      m_pending_key[h] = infinity;
+      m_halfedge_touched[h] = 0;
+    }
     m_touched_halfedges.clear();
     m_windows.clear();
     m_free.clear();
@@ -327,33 +358,70 @@ private:
 
   static bool longer(double a, double b) { return a > b * (1 + rel_eps) + 1e-300; }
 
-  // Xin-Wang filter on the two endpoints of the window's own edge: the window
-  // distance minus the distance from an edge endpoint changes monotonically
-  // along the edge, so testing the far end of the interval suffices.
-  bool dominated_by_edge_ends(const Window& w) const
+  static double hyp(double x, double y) { return std::sqrt(x * x + y * y); }
+
+  void touch_halfedge(Index h)
+  {
+    if(!m_halfedge_touched[h]) { m_halfedge_touched[h] = 1; m_touched_halfedges.push_back(h); }
+  }
+
+  // Xin-Wang filter on the two endpoints v1 = source(h), v2 = target(h) of the
+  // window's own edge, as a trim.  With D1 = D(v1) (the length of an actual
+  // path to v1), f(x) = sigma + |s x| - (D1 + x) is non-increasing along the
+  // edge (f' = cos - 1 <= 0), so the points where the window is longer than the
+  // path through v1 form a prefix of the interval: cut it off at the root of f.
+  // No shortest path crosses the cut part through this window (a prefix of a
+  // shortest path is shortest), so nothing is lost.  Mirror for v2 (suffix).
+  // Returns false when nothing is left.
+  bool trim_by_edge_ends(Window& w) const
   {
     const Index h = w.halfedge;
     const double L = m_mesh.length(h);
-    const double dA = w.sigma + std::hypot(w.b0 - w.sx, w.sy);
-    const double dB = w.sigma + std::hypot(w.b1 - w.sx, w.sy);
-    return longer(dB, m_dist[m_mesh.source(h)] + w.b1) ||
-           longer(dA, m_dist[m_mesh.target(h)] + (L - w.b0));
+    const double D1 = m_dist[m_mesh.source(h)], D2 = m_dist[m_mesh.target(h)];
+    if(D1 < infinity) {
+      const double dB = w.sigma + hyp(w.b1 - w.sx, w.sy);
+      if(longer(dB, D1 + w.b1)) return false;
+      const double dA = w.sigma + hyp(w.b0 - w.sx, w.sy);
+      if(longer(dA, D1 + w.b0)) {
+        // root of sigma + sqrt((x-sx)^2 + sy^2) = D1 + x, with k = D1 - sigma:
+        // x = (rho^2 - k^2) / (2 (k + sx)), rho = |s| (k + sx > 0 since f(b1) <= 0)
+        const double k = D1 - w.sigma, rho = hyp(w.sx, w.sy), den = 2 * (k + w.sx);
+        if(den > 0) {
+          const double x = (rho - k) * (rho + k) / den - 1e-12 * L;
+          if(x > w.b0) w.b0 = std::min(x, w.b1);
+        }
+      }
+    }
+    if(D2 < infinity) {
+      const double dA = w.sigma + hyp(w.b0 - w.sx, w.sy);
+      if(longer(dA, D2 + (L - w.b0))) return false;
+      const double dB = w.sigma + hyp(w.b1 - w.sx, w.sy);
+      if(longer(dB, D2 + (L - w.b1))) {
+        const double sx = L - w.sx;  // mirrored frame, v2 at the origin
+        const double k = D2 - w.sigma, rho = hyp(sx, w.sy), den = 2 * (k + sx);
+        if(den > 0) {
+          const double x = L - ((rho - k) * (rho + k) / den - 1e-12 * L);
+          if(x < w.b1) w.b1 = std::max(x, w.b0);
+        }
+      }
+    }
+    return w.b1 - w.b0 > 1e-12 * L;
   }
 
-  // The apex c of the face ahead offers D(c) + |cp| at every point p of the
-  // interval.  f(p) = |sp| - |cp| has at most one critical point on the edge
-  // line (where the rays from s and from c meet it at the same angle), so its
-  // minimum over the interval is at an end or there.
-  bool dominated_by_apex(const Window& w) const
+  // A vertex c at (cx, +-cy) in the window's frame with an edge-free straight
+  // segment to every point of the window's edge (the apex of the face ahead, or
+  // the third corner of the face behind) offers D(c) + |cp| at every point p of
+  // the interval.  f(p) = |sp| - |cp| has at most one critical point on the
+  // edge line (where the rays from s and from c, reflected to one side, meet it
+  // at the same angle), so its minimum over the interval is at an end or there.
+  bool dominated_by_point(const Window& w, double cx, double cy, double dc) const
   {
-    const Index h = w.halfedge;
-    const double dc = m_dist[m_mesh.apex(h)];
     if(dc == infinity) return false;
-    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
+    cy = std::abs(cy);
     const double sy = -w.sy;
     auto dominated_at = [&](double p) {
-      const double ours = w.sigma + std::hypot(p - w.sx, sy);
-      return longer(ours, dc + std::hypot(p - cx, cy));
+      const double ours = w.sigma + hyp(p - w.sx, sy);
+      return longer(ours, dc + hyp(p - cx, cy));
     };
     if(!dominated_at(w.b0) || !dominated_at(w.b1)) return false;
     if(cy != sy) {
@@ -361,6 +429,18 @@ private:
       if(p > w.b0 && p < w.b1 && !dominated_at(p)) return false;
     }
     return true;
+  }
+
+  bool dominated_by_apex(const Window& w) const
+  {
+    const Index h = w.halfedge;
+    return dominated_by_point(w, m_mesh.apex_x(h), m_mesh.apex_y(h), m_dist[m_mesh.apex(h)]);
+  }
+
+  // all vertex filters; may shrink the window; false if it is useless
+  bool prune_by_vertices(Window& w) const
+  {
+    return trim_by_edge_ends(w) && !dominated_by_apex(w);
   }
 
   // ------------------------------------------------------------ seeding
@@ -384,7 +464,7 @@ private:
       const Index g = m_mesh.opposite(e);
       if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v};
+      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v, null_index};
       offer(w);
     }
   }
@@ -414,7 +494,7 @@ private:
     const double cx[3] = {0., L0, m_mesh.apex_x(3 * f)}, cy[3] = {0., 0., m_mesh.apex_y(3 * f)};
     for(int i = 0; i < 3; ++i) {
       const Index v = m_mesh.source(3 * f + Index(i));
-      if(relax_vertex(v, std::hypot(px - cx[i], py - cy[i]), label, null_index) && m_mesh.is_saddle(v))
+      if(relax_vertex(v, hyp(px - cx[i], py - cy[i]), label, null_index) && m_mesh.is_saddle(v))
         push_vertex_event(v, m_dist[v]);
     }
     if(m_mesh.is_degenerate_face(f)) return;
@@ -437,7 +517,7 @@ private:
       double hx, hy;
       face_point_in_frame(f, wt, h, hx, hy);
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index};
+      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index, null_index};
       offer(w);
     }
   }
@@ -453,13 +533,19 @@ private:
 
   // ------------------------------------------------------------ propagation
 
-  void offer(const Window& w)
+  void offer(Window w)
   {
-    const double L = m_mesh.length(w.halfedge);
-    if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0) || dominated_by_edge_ends(w) || dominated_by_apex(w)) return;
+    const Index h = w.halfedge;
+    const double L = m_mesh.length(h);
+    if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0) || !prune_by_vertices(w)) return;
     const double key = window_key(w);
     if(key > m_max_distance) return;
-    push(key, allocate(w));
+    if(m_algorithm == ICH) { push(key, allocate(w)); return; }
+    const Index id = allocate(w);
+    touch_halfedge(h);
+    m_windows[id].next = m_pending_head[h];
+    m_pending_head[h] = id;
+    if(key < m_pending_key[h]) { m_pending_key[h] = key; push(key, h); }
   }
 
   void process_vertex(Index v)
@@ -470,9 +556,9 @@ private:
 
   void process_window(Index id)
   {
+    if(!prune_by_vertices(m_windows[id])) { release(id); return; }
     const Window w = m_windows[id];
     const Index h = w.halfedge;
-    if(dominated_by_edge_ends(w) || dominated_by_apex(w)) { release(id); return; }
     ++m_stats.windows_propagated;
     if(m_keep_windows) m_kept.push_back(id);
     else release(id);
@@ -483,9 +569,9 @@ private:
     const double xs = w.sx + (cx - w.sx) * (-w.sy) / (cy - w.sy);
     bool left = xs > w.b0, right = xs < w.b1;
     if(left && right) {
-      const double dc = w.sigma + std::hypot(cx - w.sx, cy - w.sy);
+      const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
       std::pair<double, double>& best = m_best_apex[h];
-      if(best.first == infinity) m_touched_halfedges.push_back(h);
+      touch_halfedge(h);
       if(dc < best.first && longer(best.first, dc)) {  // a clearly better window: it may split
         best = std::make_pair(dc, xs);
         const Index c = m_mesh.apex(h);
@@ -499,6 +585,67 @@ private:
     }
     if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
     if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
+  }
+
+  // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
+  void process_halfedge(Index h, double key)
+  {
+    if(key != m_pending_key[h] || m_pending_head[h] == null_index) return;  // stale
+    m_batch.clear();
+    for(Index id = m_pending_head[h]; id != null_index; id = m_windows[id].next) m_batch.push_back(id);
+    m_pending_head[h] = null_index;
+    m_pending_key[h] = infinity;
+
+    // vertex filters with the current bounds
+    std::size_t n = 0;
+    for(Index id : m_batch) {
+      if(prune_by_vertices(m_windows[id])) m_batch[n++] = id;
+      else release(id);
+    }
+    m_batch.resize(n);
+
+    const double L = m_mesh.length(h);
+    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
+    // one angle, one split, over the batch: the window reaching the apex first
+    // (if clearly better than any earlier one) may split, the others keep the
+    // child on their side of the winner's ray (Chen-Han).
+    m_batch_xs.resize(n);
+    double dmin = infinity;
+    std::size_t imin = n;
+    for(std::size_t i = 0; i < n; ++i) {
+      const Window& w = m_windows[m_batch[i]];
+      const double xs = w.sx + (cx - w.sx) * (-w.sy) / (cy - w.sy);
+      m_batch_xs[i] = xs;
+      if(xs > w.b0 && xs < w.b1) {
+        const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
+        if(dc < dmin) { dmin = dc; imin = i; }
+      }
+    }
+    std::size_t winner = n;
+    if(imin < n) {
+      std::pair<double, double>& best = m_best_apex[h];
+      touch_halfedge(h);
+      if(dmin < best.first && longer(best.first, dmin)) {
+        best = std::make_pair(dmin, m_batch_xs[imin]);
+        winner = imin;
+        const Index c = m_mesh.apex(h);
+        if(relax_vertex(c, dmin, m_windows[m_batch[imin]].label, m_batch[imin]) && m_mesh.is_saddle(c))
+          push_vertex_event(c, dmin);
+      }
+    }
+    const double best_x = m_best_apex[h].second;
+    for(std::size_t i = 0; i < n; ++i) {
+      const Index id = m_batch[i];
+      const Window w = m_windows[id];
+      ++m_stats.windows_propagated;
+      if(m_keep_windows) m_kept.push_back(id);
+      else release(id);
+      const double xs = m_batch_xs[i];
+      bool left = xs > w.b0, right = xs < w.b1;
+      if(left && right && i != winner) { if(xs < best_x) right = false; else left = false; }
+      if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
+      if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
+    }
   }
 
   // Child of `w` over the face edge `e` (prev(h): apex -> source(h), or next(h):
@@ -534,7 +681,13 @@ private:
     else { b0 = (w.b0 > xs) ? hit(w.b0) : 0.; b1 = hit(w.b1); }
     b0 = std::max(0., std::min(Lg, b0));
     b1 = std::max(0., std::min(Lg, b1));
-    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index};
+    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index};
+    // the third corner of the face left behind (target(h) for the left child,
+    // source(h) for the right one) reaches g's edge straight across that face
+    double vX, vY;
+    to_g(is_left ? L : 0., 0., vX, vY);
+    const Index v3 = is_left ? m_mesh.target(Intrinsic_mesh::next(e)) : m_mesh.source(Intrinsic_mesh::prev(e));
+    if(dominated_by_point(c, vX, vY, m_dist[v3])) return;
     offer(c);
   }
 
@@ -572,7 +725,7 @@ private:
     const double cx[3] = {0., L0, m_mesh.apex_x(3 * f)}, cy[3] = {0., 0., m_mesh.apex_y(3 * f)};
     for(int i = 0; i < 3; ++i) {
       const Index v = m_mesh.source(3 * f + Index(i));
-      const double d = m_dist[v] + std::hypot(px - cx[i], py - cy[i]);
+      const double d = m_dist[v] + hyp(px - cx[i], py - cy[i]);
       if(d < best.dist) { best.dist = d; best.label = m_label[v]; best.via = Best::VERTEX; best.element = v; }
     }
     // sources inside this face (or on its edges, seen from this face)
@@ -580,7 +733,7 @@ private:
       const Face_source& fs = m_face_sources[k];
       double sx, sy;
       if(!face_source_in_face(fs, f, sx, sy)) continue;
-      const double d = std::hypot(px - sx, py - sy);
+      const double d = hyp(px - sx, py - sy);
       if(d < best.dist) { best.dist = d; best.label = fs.label; best.via = Best::SOURCE; best.element = Index(k); }
     }
     for(int i = 0; i < 3; ++i) {
@@ -593,7 +746,7 @@ private:
         if(!(den > 0)) continue;
         const double x = win.sx + (qx - win.sx) * (-win.sy) / den;  // crossing of the edge
         if(x < win.b0 - 1e-12 * m_mesh.length(h) || x > win.b1 + 1e-12 * m_mesh.length(h)) continue;
-        const double d = win.sigma + std::hypot(qx - win.sx, qy - win.sy);
+        const double d = win.sigma + hyp(qx - win.sx, qy - win.sy);
         if(d < best.dist) {
           best.dist = d; best.label = win.label; best.via = Best::WINDOW; best.element = m_halfedge_windows[k];
         }
@@ -745,6 +898,12 @@ private:
   std::vector<Index> m_touched_vertices;
   std::vector<std::pair<double, double> > m_best_apex;  // per halfedge: (apex distance, x of its ray)
   std::vector<Index> m_touched_halfedges;
+  std::vector<Index> m_pending_head;      // per halfedge: windows waiting to cross its face (EDGE_BATCHED)
+  std::vector<double> m_pending_key;      // per halfedge: smallest key among them
+  std::vector<unsigned char> m_halfedge_touched;
+  std::vector<Index> m_batch;
+  std::vector<double> m_batch_xs;
+  Algorithm m_algorithm = EDGE_BATCHED;
 
   std::vector<Window> m_windows;
   std::vector<Index> m_free;
