@@ -1,0 +1,16 @@
+# Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Benchmarks: built by default (so they keep compiling), never run by ctest.  Run them by hand:
+#   build/bin/benchmark_vertex_angle_sums [mesh...]
+# Each includes "benchmark_harness.h" (median time, peak RSS, comparison table).
+
+function(smgd_add_benchmark name)
+  smgd_add_program(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")
+endfunction()
+
+smgd_add_benchmark(benchmark_vertex_angle_sums benchmark_vertex_angle_sums.cpp)
+
+# --- add further benchmarks here, e.g. ----------------------------------------------------------
+# smgd_add_benchmark(benchmark_exact_geodesic benchmark_exact_geodesic.cpp)

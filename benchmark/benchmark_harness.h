@@ -1,0 +1,297 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef SMGD_BENCHMARK_HARNESS_H
+#define SMGD_BENCHMARK_HARNESS_H
+
+// A small harness to run our code and a reference on the same input in one process.
+//
+//   smgd_bench::Measurement m = smgd_bench::measure([&] { ... }, repeats);
+//   smgd_bench::Comparison_table table("vertex angle sums", {"V"});   // extra columns
+//   table.add_row("bunny00", {"34835"}, ours, reference);
+//   table.add_skipped("dragon", "mesh not found");
+//   table.print(std::cout);
+//
+// Time: wall-clock (std::chrono::steady_clock) of each of `repeats` runs; the median is
+// reported (min and max are kept too).
+//
+// Memory: the peak resident set size (RSS) *added* by a run, in bytes: before each run the
+// harness returns freed heap memory to the system (malloc_trim), reads VmRSS from
+// /proc/self/status, resets the kernel's high-water mark by writing "5" to
+// /proc/self/clear_refs (Linux >= 4.0), runs, then reads VmHWM; the run's peak is
+// VmHWM - VmRSS(before), maximised over the repeats.  So it counts every allocation of the run
+// (heap, mmap, libraries, OpenMP stacks) that was resident at the peak, and not the memory held
+// before the run (the input mesh).  Where clear_refs cannot be written, the high-water mark
+// cannot be reset and the value is that of the whole process so far (`peak_is_per_run` false,
+// printed with a '*').
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace smgd_bench {
+
+struct Measurement
+{
+  std::size_t repeats = 0;
+  double median_seconds = 0.;
+  double min_seconds = 0.;
+  double max_seconds = 0.;
+  std::int64_t peak_bytes = -1;   ///< peak RSS added by a run; -1 if unknown
+  bool peak_is_per_run = true;    ///< false if the high-water mark could not be reset
+};
+
+namespace detail {
+
+// a field of /proc/self/status in bytes ("VmRSS", "VmHWM"), or -1
+inline std::int64_t proc_status_bytes(const std::string& field)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while(std::getline(status, line))
+    if(line.compare(0, field.size() + 1, field + ":") == 0)
+    {
+      std::istringstream value(line.substr(field.size() + 1));
+      std::int64_t kilobytes = -1;
+      value >> kilobytes;
+      return kilobytes < 0 ? -1 : kilobytes * 1024;
+    }
+  return -1;
+}
+
+inline bool reset_peak_rss()
+{
+  std::ofstream clear_refs("/proc/self/clear_refs");
+  if(!clear_refs)
+    return false;
+  clear_refs << "5";
+  clear_refs.flush();
+  return bool(clear_refs);
+}
+
+} // namespace detail
+
+/// keeps the compiler from optimising away a result that is otherwise unused
+template <typename T>
+inline void do_not_optimize(const T& value)
+{
+  asm volatile("" : : "g"(&value) : "memory");
+}
+
+/// the number of repeats: the environment variable SMGD_BENCHMARK_REPEATS, else `fallback`
+inline std::size_t repeats_from_environment(std::size_t fallback)
+{
+  if(const char* value = std::getenv("SMGD_BENCHMARK_REPEATS"))
+  {
+    const long n = std::atol(value);
+    if(n > 0)
+      return std::size_t(n);
+  }
+  return fallback;
+}
+
+/// runs `run()` `repeats` times (at least once) and measures it (see the top of this file)
+template <typename Run>
+Measurement measure(Run&& run, std::size_t repeats)
+{
+  Measurement m;
+  m.repeats = std::max<std::size_t>(repeats, 1);
+  std::vector<double> seconds;
+  for(std::size_t i = 0; i < m.repeats; ++i)
+  {
+    ::malloc_trim(0);
+    const std::int64_t before = detail::proc_status_bytes("VmRSS");
+    m.peak_is_per_run = detail::reset_peak_rss() && m.peak_is_per_run;
+
+    const auto start = std::chrono::steady_clock::now();
+    run();
+    const auto stop = std::chrono::steady_clock::now();
+
+    const std::int64_t high_water_mark = detail::proc_status_bytes("VmHWM");
+    seconds.push_back(std::chrono::duration<double>(stop - start).count());
+    if(before >= 0 && high_water_mark >= 0)
+      m.peak_bytes = std::max(m.peak_bytes, std::max<std::int64_t>(high_water_mark - before, 0));
+  }
+  std::sort(seconds.begin(), seconds.end());
+  const std::size_t n = seconds.size();
+  m.median_seconds = (n % 2 == 1) ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
+  m.min_seconds = seconds.front();
+  m.max_seconds = seconds.back();
+  return m;
+}
+
+/// "12.3 ms", "4.56 s"
+inline std::string format_seconds(double s)
+{
+  std::ostringstream out;
+  out << std::fixed;
+  if(s < 1e-3)
+    out << std::setprecision(1) << s * 1e6 << " us";
+  else if(s < 1.)
+    out << std::setprecision(2) << s * 1e3 << " ms";
+  else
+    out << std::setprecision(3) << s << " s";
+  return out.str();
+}
+
+/// "12.3 MB" (10^6 bytes), "n/a" when unknown
+inline std::string format_bytes(std::int64_t bytes, bool exact = true)
+{
+  if(bytes < 0)
+    return "n/a";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << double(bytes) / 1e6 << " MB" << (exact ? "" : "*");
+  return out.str();
+}
+
+/// ours / reference, "2.50x"; "-" when the reference is 0 or unknown
+inline std::string format_ratio(double ours, double reference)
+{
+  if(!(reference > 0.) || ours < 0.)
+    return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << ours / reference << "x";
+  return out.str();
+}
+
+/// A plain text table with aligned columns.
+class Table
+{
+public:
+  explicit Table(std::vector<std::string> header) : m_header(std::move(header)) {}
+
+  void add_row(std::vector<std::string> cells)
+  {
+    cells.resize(m_header.size());
+    m_rows.push_back(std::move(cells));
+  }
+
+  /// a row that only shows a message (e.g. why a benchmark was skipped)
+  void add_note(const std::string& label, const std::string& note) { m_notes.push_back({m_rows.size(), label + ": " + note}); }
+
+  void print(std::ostream& out) const
+  {
+    std::vector<std::size_t> width(m_header.size(), 0);
+    for(std::size_t c = 0; c < m_header.size(); ++c)
+    {
+      width[c] = m_header[c].size();
+      for(const auto& row : m_rows)
+        width[c] = std::max(width[c], row[c].size());
+    }
+    auto print_row = [&](const std::vector<std::string>& row) {
+      for(std::size_t c = 0; c < row.size(); ++c)
+      {
+        out << (c == 0 ? "" : "  ");
+        if(c == 0)
+          out << std::left << std::setw(int(width[c])) << row[c];
+        else
+          out << std::right << std::setw(int(width[c])) << row[c];
+      }
+      out << std::left << "\n";
+    };
+    std::size_t total = 0;
+    for(std::size_t w : width)
+      total += w + 2;
+    print_row(m_header);
+    out << std::string(total > 2 ? total - 2 : 0, '-') << "\n";
+    std::size_t note = 0;
+    for(std::size_t r = 0; r <= m_rows.size(); ++r)
+    {
+      for(; note < m_notes.size() && m_notes[note].first == r; ++note)
+        out << "  (" << m_notes[note].second << ")\n";
+      if(r < m_rows.size())
+        print_row(m_rows[r]);
+    }
+  }
+
+private:
+  std::vector<std::string> m_header;
+  std::vector<std::vector<std::string> > m_rows;
+  std::vector<std::pair<std::size_t, std::string> > m_notes;
+};
+
+/// A table comparing our code with a reference, row by row: the caller's leading columns, then
+/// median time of ours, of the reference and their ratio, then the same for the peak memory.
+/// Ratios are ours / reference: below 1 means ours is faster or smaller.
+class Comparison_table
+{
+public:
+  Comparison_table(std::string title, std::vector<std::string> leading_columns,
+                   std::string ours = "ours", std::string reference = "reference")
+    : m_title(std::move(title)), m_table(header(leading_columns, ours, reference)),
+      m_leading(leading_columns.size())
+  {}
+
+  /// `leading` has the values of the leading columns after the label
+  void add_row(const std::string& label, std::vector<std::string> leading,
+               const Measurement& ours, const Measurement& reference)
+  {
+    std::vector<std::string> cells;
+    cells.push_back(label);
+    leading.resize(m_leading);
+    cells.insert(cells.end(), leading.begin(), leading.end());
+    cells.push_back(format_seconds(ours.median_seconds));
+    cells.push_back(format_seconds(reference.median_seconds));
+    cells.push_back(format_ratio(ours.median_seconds, reference.median_seconds));
+    cells.push_back(format_bytes(ours.peak_bytes, ours.peak_is_per_run));
+    cells.push_back(format_bytes(reference.peak_bytes, reference.peak_is_per_run));
+    cells.push_back(format_ratio(double(ours.peak_bytes), double(reference.peak_bytes)));
+    m_repeats = std::max(m_repeats, std::max(ours.repeats, reference.repeats));
+    m_table.add_row(std::move(cells));
+  }
+
+  /// a row that was not measured, with the reason (e.g. a missing mesh)
+  void add_skipped(const std::string& label, const std::string& reason)
+  {
+    m_table.add_note(label, "skipped: " + reason);
+  }
+
+  void print(std::ostream& out) const
+  {
+    out << "\n== " << m_title << " ==  (median of " << m_repeats
+        << " runs; memory = peak RSS added by a run; ratio = ours / reference)\n";
+    m_table.print(out);
+  }
+
+private:
+  static std::vector<std::string> header(const std::vector<std::string>& leading,
+                                         const std::string& ours, const std::string& reference)
+  {
+    std::vector<std::string> h{"input"};
+    h.insert(h.end(), leading.begin(), leading.end());
+    for(const char* what : {"time", "memory"})
+    {
+      h.push_back(what + std::string(" ") + ours);
+      h.push_back(what + std::string(" ") + reference);
+      h.push_back("ratio");
+    }
+    return h;
+  }
+
+  std::string m_title;
+  Table m_table;
+  std::size_t m_leading;
+  std::size_t m_repeats = 0;
+};
+
+} // namespace smgd_bench
+
+#endif // SMGD_BENCHMARK_HARNESS_H

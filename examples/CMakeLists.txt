@@ -1,0 +1,27 @@
+# Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Example programs (build/bin/<name>), each with smgd_add_program(<name> <source>...).
+# `cmake --build build --target demo` runs the most complete program of the project on
+# CGAL's bunny00; point it at a newer program when one exists.
+
+smgd_add_program(mesh_info mesh_info.cpp)
+
+# --- add further examples here, e.g. ------------------------------------------------------------
+# smgd_add_program(geodesic_distances geodesic_distances.cpp)
+
+set(SMGD_DEMO_MESH "${SMGD_DATA_DIR}/meshes/bunny00.off")
+add_custom_target(demo
+                  COMMAND mesh_info "${SMGD_DEMO_MESH}"
+                  DEPENDS mesh_info
+                  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+                  COMMENT "demo: mesh_info on ${SMGD_DEMO_MESH} (size, topology, vertex angle sums)"
+                  USES_TERMINAL
+                  VERBATIM)
+
+if(SMGD_BUILD_TESTS)
+  add_test(NAME example.mesh_info COMMAND mesh_info bunny00)
+  set_tests_properties(example.mesh_info PROPERTIES
+                       PASS_REGULAR_EXPRESSION "genus +0.*Gauss-Bonnet"
+                       LABELS "example")
+endif()

@@ -1,0 +1,81 @@
+# Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# The tests, all run by ctest.  CGAL translation units compile slowly, so tests are grouped into
+# few GoogleTest executables; each TEST() becomes one ctest test named <executable>.<Suite>.<Test>.
+#
+#   smgd_add_test_executable(<name> <source>...)
+#       a GoogleTest executable (gtest_main is linked: write no main()) in build/bin, linked with
+#       the package and SMGD::support (<smgd_support/data.h>), -Wall -Wextra, with this folder
+#       on its include path (for "Geodesic_traits_3_archetype.h").
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(smgd_add_test_executable name)
+  smgd_add_program(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")
+  gtest_discover_tests(${name}
+                       TEST_PREFIX "${name}."
+                       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+                       DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit")
+endfunction()
+
+# named parameters, the generic plumbing on Surface_mesh and Polyhedron_3, the data helper,
+# and the GeodesicTraits_3 archetype instantiating every public function
+smgd_add_test_executable(test_foundation test_foundation.cpp test_traits_archetype.cpp)
+
+# --- add further test executables here, e.g. ---------------------------------------------------
+# smgd_add_test_executable(test_exact_geodesic test_exact_geodesic.cpp)
+
+# --- compile-time concept checks must reject wrong arguments with one readable error -----------
+# Each case is a target outside `all`; the test builds it and expects the build to fail with the
+# given message as its only error.
+function(smgd_add_compile_failure_test case expected_message)
+  set(target compile_failure_${case})
+  smgd_add_program(${target} compile_failure/concept_violations.cpp)
+  set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+  target_compile_definitions(${target} PRIVATE SMGD_CASE_${case})
+  add_test(NAME compile_failure.${case}
+           COMMAND "${CMAKE_COMMAND}"
+                   -DBINARY_DIR=${CMAKE_BINARY_DIR} -DTARGET=${target}
+                   "-DEXPECTED=${expected_message}" -DMAX_ERRORS=1
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_failure/expect_compile_failure.cmake")
+  # two builds of the same tree must not run at once
+  set_tests_properties(compile_failure.${case} PROPERTIES RESOURCE_LOCK smgd_build_tree LABELS "compile")
+endfunction()
+
+smgd_add_compile_failure_test(wrong_point_type
+  "vertex_angle_sums(): vertex_point_map must be a model of ReadablePropertyMap")
+smgd_add_compile_failure_test(read_only_output_map
+  "vertex_angle_sums(): vertex_angle_sum_map must be a model of WritablePropertyMap")
+smgd_add_compile_failure_test(not_a_graph
+  "vertex_angle_sums(): TriangleMesh must be a model of FaceListGraph and HalfedgeListGraph")
+smgd_add_compile_failure_test(edge_lengths_not_numbers
+  "vertex_angle_sums(): edge_length_map must be a model of ReadablePropertyMap")
+
+# --- the installed package and add_subdirectory() from a tiny out-of-tree consumer -------------
+foreach(mode package subdirectory)
+  add_test(NAME consumer.${mode}
+           COMMAND "${CMAKE_COMMAND}"
+                   -DMODE=${mode}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+  set_tests_properties(consumer.${mode} PROPERTIES LABELS "install" TIMEOUT 600)
+endforeach()
+
+# --- configuring without CGAL's data set succeeds and names the Debian package -----------------
+add_test(NAME data.configure_without_tarball
+         COMMAND "${CMAKE_COMMAND}"
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/configure_without_tarball
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/configure_without_data.cmake")
+set_tests_properties(data.configure_without_tarball PROPERTIES LABELS "install" TIMEOUT 300)

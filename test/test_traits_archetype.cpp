@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+// Instantiates every public function of the package with the `GeodesicTraits_3` archetype, so
+// that a function using anything beyond the concept fails to compile here.  When you add a
+// public function, add its instantiation below.
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay.h>
+
+#include "Geodesic_traits_3_archetype.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+typedef smgd_test::Geodesic_traits_3_archetype              Archetype;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3>                      Surface_mesh;
+typedef Surface_mesh::Vertex_index                          vertex_descriptor;
+
+namespace GP = CGAL::Surface_mesh_geodesic_Delaunay::parameters;
+
+// the mesh's points, seen as archetype points
+struct Archetype_point_map
+{
+  typedef vertex_descriptor                  key_type;
+  typedef Archetype::Point_3                 value_type;
+  typedef value_type                         reference;
+  typedef boost::readable_property_map_tag   category;
+
+  const Surface_mesh* mesh;
+
+  friend value_type get(const Archetype_point_map& map, key_type v)
+  {
+    const K::Point_3& p = map.mesh->point(v);
+    return value_type(p.x(), p.y(), p.z());
+  }
+};
+
+Surface_mesh icosahedron()
+{
+  Surface_mesh sm;
+  CGAL::make_icosahedron(sm, K::Point_3(1, 2, 3), 2.);
+  return sm;
+}
+
+TEST(GeodesicTraitsArchetype, VertexAngleSums)
+{
+  Surface_mesh sm = icosahedron();
+  auto with_archetype = sm.add_property_map<vertex_descriptor, double>("v:archetype", -1.).first;
+  auto with_kernel = sm.add_property_map<vertex_descriptor, double>("v:kernel", -1.).first;
+
+  CGAL::Surface_mesh_geodesic_Delaunay::vertex_angle_sums(
+    sm, with_archetype, GP::vertex_point_map(Archetype_point_map{&sm}).geom_traits(Archetype()));
+  CGAL::Surface_mesh_geodesic_Delaunay::vertex_angle_sums(sm, with_kernel, GP::geom_traits(K()));
+
+  ASSERT_EQ(num_vertices(sm), 12u);
+  for(vertex_descriptor v : vertices(sm))
+  {
+    EXPECT_NEAR(with_archetype[v], with_kernel[v], 1e-14) << v;
+    EXPECT_NEAR(with_archetype[v], 5. * CGAL_PI / 3., 1e-12) << v;   // five equilateral corners
+  }
+}
+
+} // namespace
