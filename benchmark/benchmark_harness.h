@@ -152,13 +152,19 @@ inline std::string format_seconds(double s)
   return out.str();
 }
 
-/// "12.3 MB" (10^6 bytes), "n/a" when unknown
-inline std::string format_bytes(std::int64_t bytes, bool exact = true)
+/// "12.3 MB" (10^6 bytes), "456.0 kB" below 1 MB, "n/a" when unknown; a trailing '*' marks a
+/// value that is not per run (see `Measurement::peak_is_per_run`)
+inline std::string format_bytes(std::int64_t bytes, bool per_run = true)
 {
   if(bytes < 0)
     return "n/a";
   std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << double(bytes) / 1e6 << " MB" << (exact ? "" : "*");
+  out << std::fixed << std::setprecision(1);
+  if(bytes < 1000000)
+    out << double(bytes) / 1e3 << " kB";
+  else
+    out << double(bytes) / 1e6 << " MB";
+  out << (per_run ? "" : "*");
   return out.str();
 }
 

@@ -15,6 +15,10 @@
 // degrees), on the same Surface_mesh, in the same process.  The harness's first real use; the
 // geodesic benchmarks follow the same pattern.  SMGD_BENCHMARK_REPEATS sets the repeats
 // (default 5).  A mesh that cannot be found is skipped with a message.
+//
+// The two agree to ~1e-14 except at corners of (nearly) degenerate triangles, where the
+// reference's acos of a normalised dot product and our atan2(|u x v|, u.v) differ; the last
+// leading column counts the vertices where they differ by more than 1e-9 (dragon_vrip has some).
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/vertex_angle_sums.h>
 
@@ -28,7 +32,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <exception>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -45,7 +48,7 @@ int main(int argc, char** argv)
     names = {"bunny00", "elephant", "refined_elephant", "armadillo", "lucy", "dragon_vrip"};
   const std::size_t repeats = smgd_bench::repeats_from_environment(5);
 
-  smgd_bench::Comparison_table table("vertex angle sums on Surface_mesh", {"vertices", "max |diff|"},
+  smgd_bench::Comparison_table table("vertex angle sums on Surface_mesh", {"vertices", "max |diff|", "> 1e-9"},
                                      "ours", "CGAL loop");
   for(const std::string& name : names)
   {
@@ -54,10 +57,16 @@ int main(int argc, char** argv)
     {
       smgd_support::read_mesh(name, mesh);
     }
-    catch(const std::exception& e)
+    catch(const smgd_support::Missing_data_error& e)
     {
       std::cerr << "benchmark_vertex_angle_sums: skipping " << name << ": " << e.what() << "\n";
-      table.add_skipped(name, e.what());
+      table.add_skipped(name, "mesh not found (details above)");
+      continue;
+    }
+    catch(const smgd_support::Mesh_read_error& e)
+    {
+      std::cerr << "benchmark_vertex_angle_sums: skipping " << name << ": " << e.what() << "\n";
+      table.add_skipped(name, "mesh not readable as a triangle mesh (details above)");
       continue;
     }
 
@@ -84,11 +93,17 @@ int main(int argc, char** argv)
       repeats);
 
     double max_difference = 0.;
+    std::size_t differing = 0;
     for(vertex_descriptor v : vertices(mesh))
-      max_difference = std::max(max_difference, std::abs(ours_map[v] - reference_map[v]));
+    {
+      const double difference = std::abs(ours_map[v] - reference_map[v]);
+      max_difference = std::max(max_difference, difference);
+      differing += (difference > 1e-9) ? 1 : 0;
+    }
     std::ostringstream difference;
     difference << max_difference;
-    table.add_row(name, {std::to_string(num_vertices(mesh)), difference.str()}, ours, reference);
+    table.add_row(name, {std::to_string(num_vertices(mesh)), difference.str(), std::to_string(differing)},
+                  ours, reference);
   }
   table.print(std::cout);
   return EXIT_SUCCESS;

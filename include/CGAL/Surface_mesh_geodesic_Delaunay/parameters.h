@@ -42,6 +42,9 @@ namespace internal_np {
 
 using namespace CGAL::internal_np;
 
+// The package's tags, as an X-macro `X(enum type, enum value and function name)`.  It stays
+// defined, so that code can iterate over the tags (the tests check that CGAL has none of
+// these names).  To add a tag, add a line here.
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_TAG_LIST(X)                                          \
   X(nearest_source_map_t, nearest_source_map)                                                    \
   X(max_distance_t, max_distance)                                                                \

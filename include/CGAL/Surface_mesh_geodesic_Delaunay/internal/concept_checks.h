@@ -187,6 +187,21 @@ struct Input_triangle_mesh_concept
                     Property_map_value_t<PropertyMap>, Type>::value,                             \
                 What ": the value type of the property map must be " #Type)
 
+/// The value type of `PropertyMap` can be constructed from a `Type` (for output maps).
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_VALUE_CONSTRUCTIBLE_FROM(PropertyMap, Type, What) \
+  static_assert(std::is_constructible<                                                           \
+                  ::CGAL::Surface_mesh_geodesic_Delaunay::internal::                             \
+                    Property_map_value_t<PropertyMap>, Type>::value,                             \
+                What ": the value type of the property map must be constructible from " #Type)
+
+/// The value type of `PropertyMap` is a model of `RealEmbeddable` (e.g. `double`, a kernel `FT`).
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_VALUE_REAL_EMBEDDABLE(PropertyMap, What)       \
+  static_assert(::CGAL::Surface_mesh_geodesic_Delaunay::internal::Is_real_embeddable<            \
+                  ::CGAL::Surface_mesh_geodesic_Delaunay::internal::                             \
+                    Property_map_value_t<PropertyMap> >::value,                                  \
+                What ": the value type of the property map must be a number type "               \
+                "(a model of RealEmbeddable, e.g. double)")
+
 /// The value type of `PropertyMap` is an integral type (index maps).
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_VALUE_INTEGRAL(PropertyMap, What)              \
   static_assert(std::is_integral<                                                                \
