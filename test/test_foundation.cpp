@@ -28,7 +28,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -127,8 +126,7 @@ TEST(NamedParameters, LastDuplicateWins)
   struct Cgal_has_##NAME<P, std::void_t<decltype(std::declval<const P&>().NAME(0))> >          \
     : std::true_type {};                                                                       \
   static_assert(!Cgal_has_##NAME<CGAL::parameters::Default_named_parameters>::value,           \
-                "CGAL now has a named parameter '" #NAME "': rename ours");                    \
-  static_assert(Cgal_has_##NAME<Fake_map>::value == false, "detector sanity");
+                "CGAL now has a named parameter '" #NAME "': rename ours");
 CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_TAG_LIST(SMGD_TEST_DETECT_CGAL_MEMBER)
 #undef SMGD_TEST_DETECT_CGAL_MEMBER
 
@@ -212,8 +210,7 @@ TEST(VertexAngleSums, SurfaceMeshAndPolyhedronAgreeOnBunny)
     ASSERT_DOUBLE_EQ(sm_sums[i], p_sums[i]) << "vertex " << i;
   expect_gauss_bonnet(sm, sm_sums);
 
-  // every angle sum of a triangle mesh lies in (0, 2 pi] for a mildly curved scan, but must
-  // at least be positive and finite
+  // a closed scan has no degenerate corner: every angle sum is positive and finite
   for(double s : sm_sums)
     ASSERT_TRUE(std::isfinite(s) && s > 0.);
 }
@@ -382,6 +379,16 @@ TEST(MeshData, MissingMeshNamesTheDebianPackage)
   }
   EXPECT_THROW(smgd_support::load_mesh<Surface_mesh>("no_such_mesh_anywhere"),
                smgd_support::Missing_data_error);
+  try
+  {
+    smgd_support::find_mesh("/no/such/dir/bunny00.off");   // a path is not searched for
+    FAIL() << "no exception";
+  }
+  catch(const smgd_support::Missing_data_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("'/no/such/dir/bunny00.off' does not exist"), std::string::npos)
+      << e.what();
+  }
 }
 
 TEST(MeshData, SearchesTheExtraDirectoriesFirst)

@@ -23,6 +23,7 @@
 //   3. SMGD_DATA_DIR/meshes (CGAL's data set);
 //   4. SMGD_SOURCE_DIR/../shared/meshes, if it exists.
 // In each directory, `name` is tried as given, then with the extensions .off, .obj, .ply, .stl.
+// A `name` with a '/' is a path: it is not searched for.
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -102,10 +103,15 @@ inline std::string find_mesh(const std::string& name)
   if(detail::is_regular_file(name))
     return name;
 
-  static const char* const extensions[] = { "", ".off", ".obj", ".ply", ".stl" };
-  const std::vector<std::string> dirs = mesh_search_directories();
-  if(name.find('/') == std::string::npos)
+  std::ostringstream message;
+  if(name.find('/') != std::string::npos)
   {
+    message << "mesh file '" << name << "' does not exist";
+  }
+  else
+  {
+    static const char* const extensions[] = { "", ".off", ".obj", ".ply", ".stl" };
+    const std::vector<std::string> dirs = mesh_search_directories();
     for(const std::string& dir : dirs)
       for(const char* extension : extensions)
       {
@@ -113,16 +119,14 @@ inline std::string find_mesh(const std::string& name)
         if(detail::is_regular_file(candidate))
           return candidate;
       }
+    message << "mesh '" << name << "' not found; searched:";
+    for(const std::string& dir : dirs)
+      message << " " << dir << (detail::is_directory(dir) ? "" : " (missing)") << ";";
+    message << " with the extensions .off .obj .ply .stl.";
   }
-
-  std::ostringstream message;
-  message << "mesh '" << name << "' not found; searched:";
-  for(const std::string& dir : dirs)
-    message << " " << dir << (detail::is_directory(dir) ? "" : " (missing)") << ";";
-  message << " with the extensions .off .obj .ply .stl. CGAL's meshes come from the Debian "
-             "package libcgal-demo (/usr/share/doc/libcgal-dev/data.tar.gz): run "
-             "'bash scripts/install_dependencies.sh' (or 'apt-get install libcgal-demo') and "
-             "re-run cmake, which extracts them into "
+  message << " CGAL's meshes come from the Debian package libcgal-demo "
+             "(/usr/share/doc/libcgal-dev/data.tar.gz): run 'bash scripts/install_dependencies.sh' "
+             "(or 'apt-get install libcgal-demo') and re-run cmake, which extracts them into "
           << data_directory()
           << "; other directories can be added with SMGD_EXTRA_MESH_DIRS=dir1:dir2";
   throw Missing_data_error(message.str());
