@@ -64,10 +64,11 @@ struct Has_real_embeddable_value : Is_real_embeddable<Property_map_value_t<Prope
 // Where the angles of `vertex_angle_sums()` come from, and whether the named parameters give
 // valid maps for it: the edge lengths (intrinsic input) ...
 template <typename TriangleMesh, typename NamedParameters,
-          bool intrinsic = !parameters::is_default_parameter<NamedParameters,
-                                                             internal_np::edge_length_map_t>::value>
+          bool lengths_given = !parameters::is_default_parameter<NamedParameters,
+                                                                 internal_np::edge_length_map_t>::value>
 struct Angle_source
 {
+  static constexpr bool intrinsic = true;
   typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
   typedef typename internal_np::Lookup_named_param_def<internal_np::edge_length_map_t, NamedParameters,
                                                        internal_np::Param_not_found>::type Edge_length_map;
@@ -80,6 +81,7 @@ struct Angle_source
 template <typename TriangleMesh, typename NamedParameters>
 struct Angle_source<TriangleMesh, NamedParameters, false>
 {
+  static constexpr bool intrinsic = false;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   typedef typename Get_geom_traits<TriangleMesh, NamedParameters>::type Geom_traits;
   typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
@@ -121,7 +123,7 @@ void vertex_angle_sums_impl(const TriangleMesh& tm,
   };
 
   typedef Angle_source<TriangleMesh, NamedParameters> Source;
-  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_length_map_t>::value)
+  if constexpr(Source::intrinsic)
   {
     typedef typename Source::Edge_length_map ELM;
     CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_READABLE_PROPERTY_MAP(ELM, edge_descriptor);
@@ -264,13 +266,11 @@ void vertex_angle_sums(const TriangleMesh& tm,
                   "with key type vertex_descriptor and a value type constructible from double");
 
     typedef internal::Angle_source<TriangleMesh, CGAL_NP_CLASS> Source;
-    constexpr bool intrinsic =
-      !parameters::is_default_parameter<CGAL_NP_CLASS, internal_np::edge_length_map_t>::value;
-    static_assert(intrinsic || Source::valid,
+    static_assert(Source::intrinsic || Source::valid,
                   "vertex_angle_sums(): vertex_point_map must be a model of ReadablePropertyMap with "
                   "key type vertex_descriptor and value type GeomTraits::Point_3 (the point type "
                   "of geom_traits)");
-    static_assert(!intrinsic || Source::valid,
+    static_assert(!Source::intrinsic || Source::valid,
                   "vertex_angle_sums(): edge_length_map must be a model of ReadablePropertyMap with "
                   "key type edge_descriptor and a number type (a model of RealEmbeddable, e.g. "
                   "double) as value type");
