@@ -7,15 +7,19 @@
 
 smgd_add_program(mesh_info mesh_info.cpp)
 
-# --- add further examples here, e.g. ------------------------------------------------------------
-# smgd_add_program(geodesic_distances geodesic_distances.cpp)
+# exact geodesic distances and nearest sources from the command line
+smgd_add_program(geodesic_distances geodesic_distances.cpp)
+
+# --- add further examples here ------------------------------------------------------------------
 
 set(SMGD_DEMO_MESH "${SMGD_DATA_DIR}/meshes/bunny00.off")
 add_custom_target(demo
                   COMMAND mesh_info "${SMGD_DEMO_MESH}"
-                  DEPENDS mesh_info
+                  COMMAND geodesic_distances "${SMGD_DEMO_MESH}" --random-sources 2000 --seed 1
+                          --output "${CMAKE_BINARY_DIR}/bunny00_geodesic_distances.txt"
+                  DEPENDS mesh_info geodesic_distances
                   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-                  COMMENT "demo: mesh_info on ${SMGD_DEMO_MESH} (size, topology, vertex angle sums)"
+                  COMMENT "demo: mesh_info, then exact geodesic distances from 2000 random sources on ${SMGD_DEMO_MESH}"
                   USES_TERMINAL
                   VERBATIM)
 

@@ -27,8 +27,19 @@ endfunction()
 # and the GeodesicTraits_3 archetype instantiating every public function
 smgd_add_test_executable(test_foundation test_foundation.cpp test_traits_archetype.cpp)
 
-# --- add further test executables here, e.g. ---------------------------------------------------
-# smgd_add_test_executable(test_exact_geodesic test_exact_geodesic.cpp)
+# exact geodesic distances against CGAL's Surface_mesh_shortest_path and oracle-free properties
+smgd_add_test_executable(test_exact_geodesic test_exact_geodesic.cpp)
+
+# the geodesic_distances program: results, format and bad input
+if(TARGET geodesic_distances)
+  add_test(NAME cli.geodesic_distances
+           COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:geodesic_distances>
+                   -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_geodesic_distances
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/geodesic_distances_cli.cmake")
+  set_tests_properties(cli.geodesic_distances PROPERTIES LABELS "cli")
+endif()
+
+# --- add further test executables here ----------------------------------------------------------
 
 # --- compile-time concept checks must reject wrong arguments with one readable error -----------
 # Each case is a target outside `all`; the test builds it and expects the build to fail with the
