@@ -12,5 +12,7 @@ endfunction()
 
 smgd_add_benchmark(benchmark_vertex_angle_sums benchmark_vertex_angle_sums.cpp)
 
-# --- add further benchmarks here, e.g. ----------------------------------------------------------
-# smgd_add_benchmark(benchmark_exact_geodesic benchmark_exact_geodesic.cpp)
+# exact geodesic distances against CGAL's Surface_mesh_shortest_path
+smgd_add_benchmark(benchmark_exact_geodesic benchmark_exact_geodesic.cpp)
+
+# --- add further benchmarks here ----------------------------------------------------------------

@@ -106,7 +106,19 @@ public:
     }
   };
 
+  // the point with barycentric weights (wp, wq, wr) of p, q, r (weights sum to 1)
+  struct Construct_barycenter_3
+  {
+    Point_3 operator()(const Point_3& p, const FT& wp, const Point_3& q, const FT& wq,
+                       const Point_3& r, const FT& wr) const
+    {
+      return Point_3(wp * p.m_x + wq * q.m_x + wr * r.m_x, wp * p.m_y + wq * q.m_y + wr * r.m_y,
+                     wp * p.m_z + wq * q.m_z + wr * r.m_z);
+    }
+  };
+
   Compute_squared_distance_3 compute_squared_distance_3_object() const { return {}; }
+  Construct_barycenter_3 construct_barycenter_3_object() const { return {}; }
   Construct_vector_3 construct_vector_3_object() const { return {}; }
   Compute_scalar_product_3 compute_scalar_product_3_object() const { return {}; }
   Construct_cross_product_vector_3 construct_cross_product_vector_3_object() const { return {}; }

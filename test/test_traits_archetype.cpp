@@ -24,6 +24,9 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+#include <vector>
+
 namespace {
 
 typedef smgd_test::Geodesic_traits_3_archetype              Archetype;
@@ -73,6 +76,35 @@ TEST(GeodesicTraitsArchetype, VertexAngleSums)
     EXPECT_NEAR(with_archetype[v], with_kernel[v], 1e-14) << v;
     EXPECT_NEAR(with_archetype[v], 5. * CGAL_PI / 3., 1e-12) << v;   // five equilateral corners
   }
+}
+
+// exact geodesics: the free function and every member of the class that uses the traits
+TEST(GeodesicTraitsArchetype, ExactGeodesicDistances)
+{
+  namespace SMGD = CGAL::Surface_mesh_geodesic_Delaunay;
+  Surface_mesh sm = icosahedron();
+  const std::vector<vertex_descriptor> sources(1, vertex_descriptor(0));
+  std::vector<double> with_archetype(num_vertices(sm)), with_kernel(num_vertices(sm));
+  std::vector<std::size_t> labels(num_vertices(sm));
+  SMGD::exact_geodesic_distances(
+    sm, CGAL::make_property_map(with_archetype), sources,
+    SMGD::parameters::nearest_source_map(CGAL::make_property_map(labels))
+      .vertex_point_map(Archetype_point_map{&sm}).geom_traits(Archetype()));
+  SMGD::exact_geodesic_distances(sm, CGAL::make_property_map(with_kernel), sources);
+  for(vertex_descriptor v : vertices(sm)) {
+    EXPECT_NEAR(with_archetype[v], with_kernel[v], 1e-14) << v;
+    EXPECT_EQ(labels[v], 0u);
+  }
+  EXPECT_EQ(with_kernel[0], 0.);
+  EXPECT_GT(with_kernel[5], 0.);
+
+  SMGD::Exact_geodesic_distances_3<Surface_mesh, Archetype_point_map, Archetype> g(
+    sm, GP::vertex_point_map(Archetype_point_map{&sm}).geom_traits(Archetype()));
+  g.add_source(vertex_descriptor(3));
+  std::vector<Archetype::Point_3> path;
+  g.shortest_path_points(vertex_descriptor(9), std::back_inserter(path));
+  EXPECT_GE(path.size(), 2u);
+  EXPECT_GT(g.distance(vertex_descriptor(9)), 0.);
 }
 
 } // namespace

@@ -69,6 +69,12 @@ public:
   /// which returns the orientation of the triangle `pqr`.
   typedef unspecified_type Orientation_2;
 
+  /// A function object with the operator
+  /// `Point_3 operator()(const Point_3& p, const FT& wp, const Point_3& q, const FT& wq, const Point_3& r, const FT& wr)`,
+  /// which returns the point with barycentric weights `wp`, `wq`, `wr` (summing to 1)
+  /// with respect to `p`, `q`, `r`; used to turn surface locations into points.
+  typedef unspecified_type Construct_barycenter_3;
+
   /// @}
 
   /// \name Operations
@@ -88,6 +94,9 @@ public:
 
   /// returns a function object of type `Orientation_2`.
   Orientation_2 orientation_2_object() const;
+
+  /// returns a function object of type `Construct_barycenter_3`.
+  Construct_barycenter_3 construct_barycenter_3_object() const;
 
   /// @}
 };

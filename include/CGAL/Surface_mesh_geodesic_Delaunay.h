@@ -15,6 +15,8 @@
 /// Includes every public header of the package.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Exact_geodesic_distances_3.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/vertex_angle_sums.h>
 
 #endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_H

@@ -80,8 +80,14 @@ class Exact_geodesic_distances_3
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
 
 public:
+  /// \name Types
+  /// @{
+
+  /// vertex descriptor of the mesh
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// halfedge descriptor of the mesh
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// face descriptor of the mesh
   typedef typename Graph_traits::face_descriptor face_descriptor;
 
   /// the vertex point map
@@ -93,7 +99,9 @@ public:
     GeomTraits,
     typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type
     Geom_traits;
+  /// number type of the traits (distances are computed in `double`)
   typedef typename Geom_traits::FT FT;
+  /// point type of the traits
   typedef typename Geom_traits::Point_3 Point_3;
 
   /// a point of the surface: a face and the barycentric weights of its vertices
@@ -101,8 +109,12 @@ public:
   /// (the convention of `CGAL::Polygon_mesh_processing::Face_location`)
   typedef std::pair<face_descriptor, std::array<FT, 3> > Face_location;
 
+  /// @}
+
+#ifndef DOXYGEN_RUNNING
   CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_READABLE_PROPERTY_MAP(Vertex_point_map, vertex_descriptor);
   CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_VALUE_TYPE(Vertex_point_map, Point_3, "vertex_point_map");
+#endif
 
   /// the index reported for vertices that no source reaches
   static constexpr std::size_t no_source() { return std::numeric_limits<std::size_t>::max(); }
@@ -224,6 +236,7 @@ public:
     m_number_of_sources = 0;
   }
 
+  /// the number of sources added since construction or the last `clear_sources()`
   std::size_t number_of_sources() const { return m_number_of_sources; }
 
   /// stops the propagation at distance `r`: farther vertices get `+infinity`
@@ -262,6 +275,7 @@ public:
     return as_source(m_engine->nearest_source(internal::Index(checked_vertex_index(v))));
   }
 
+  /// the distance from `v` to its nearest source, and that source's index (or `no_source()`)
   std::pair<FT, std::size_t> distance_and_nearest_source(vertex_descriptor v)
   {
     return std::make_pair(distance(v), nearest_source(v));
@@ -340,11 +354,11 @@ public:
 
   /// @}
 
-  /// the internal propagation (for benchmarks and tests)
+#ifndef DOXYGEN_RUNNING
+  // not documented: the internal propagation and its counters, for tests and benchmarks
   const internal::Xin_Wang_propagation& engine() const { return *m_engine; }
-
-  /// number of windows created and propagated by the last run (for benchmarks)
   const internal::Xin_Wang_propagation::Statistics& statistics() const { return m_engine->statistics(); }
+#endif
 
 private:
   // Windows are kept only once a point query or a path needs them.
