@@ -18,5 +18,9 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Exact_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/vertex_angle_sums.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_Delaunay_triangulation.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_Voronoi_labelling.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
 #endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_H
