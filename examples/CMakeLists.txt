@@ -29,3 +29,6 @@ if(SMGD_BUILD_TESTS)
                        PASS_REGULAR_EXPRESSION "genus +0.*Gauss-Bonnet"
                        LABELS "example")
 endif()
+
+# geodesic Voronoi diagram and Delaunay triangulation of vertex samples from the command line
+smgd_add_program(geodesic_delaunay geodesic_delaunay.cpp)
