@@ -20,6 +20,7 @@ packages=(
   libmpfr-dev
   libcgal-demo      # CGAL's data set: /usr/share/doc/libcgal-dev/data.tar.gz (real meshes)
   libgtest-dev      # GoogleTest
+  libopenmesh-dev   # OpenMesh, to test the package through CGAL's OpenMesh graph adaptor
   doxygen           # the documentation (and its test)
 )
 

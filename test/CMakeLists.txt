@@ -29,6 +29,16 @@ smgd_add_test_executable(test_foundation test_foundation.cpp test_traits_archety
 
 # exact geodesic distances against CGAL's Surface_mesh_shortest_path and oracle-free properties
 smgd_add_test_executable(test_exact_geodesic test_exact_geodesic.cpp)
+# OpenMesh through CGAL's graph adaptor, when Debian's libopenmesh-dev is installed
+find_package(OpenMesh CONFIG QUIET)
+if(OpenMesh_FOUND)
+  target_sources(test_exact_geodesic PRIVATE test_exact_geodesic_openmesh.cpp)
+  target_link_libraries(test_exact_geodesic PRIVATE OpenMeshCore)
+  # GCC 12 flags OpenMesh 9's own property vectors (inlined from its headers) as maybe-uninitialized
+  set_source_files_properties(test_exact_geodesic_openmesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+else()
+  message(STATUS "OpenMesh not found (Debian package libopenmesh-dev): its geodesic test is not built")
+endif()
 
 # the geodesic_distances program: results, format and bad input
 if(TARGET geodesic_distances)
@@ -90,3 +100,6 @@ add_test(NAME data.configure_without_tarball
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/configure_without_data.cmake")
 set_tests_properties(data.configure_without_tarball PROPERTIES LABELS "install" TIMEOUT 300)
+
+# geodesic Voronoi diagram and Delaunay triangulation: validity, SMSP labels, 2D Delaunay, exact edges
+smgd_add_test_executable(test_geodesic_Delaunay test_geodesic_Delaunay.cpp)
