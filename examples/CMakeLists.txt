@@ -10,6 +10,9 @@ smgd_add_program(mesh_info mesh_info.cpp)
 # exact geodesic distances and nearest sources from the command line
 smgd_add_program(geodesic_distances geodesic_distances.cpp)
 
+# the API of the exact geodesics, for the user manual
+smgd_add_program(exact_geodesic_distances_example exact_geodesic_distances_example.cpp)
+
 # --- add further examples here ------------------------------------------------------------------
 
 set(SMGD_DEMO_MESH "${SMGD_DATA_DIR}/meshes/bunny00.off")
@@ -24,6 +27,10 @@ add_custom_target(demo
                   VERBATIM)
 
 if(SMGD_BUILD_TESTS)
+  add_test(NAME example.exact_geodesic_distances COMMAND exact_geodesic_distances_example elephant)
+  set_tests_properties(example.exact_geodesic_distances PROPERTIES
+                       PASS_REGULAR_EXPRESSION "path from vertex 0: [0-9]+ points"
+                       LABELS "example")
   add_test(NAME example.mesh_info COMMAND mesh_info bunny00)
   set_tests_properties(example.mesh_info PROPERTIES
                        PASS_REGULAR_EXPRESSION "genus +0.*Gauss-Bonnet"
