@@ -61,40 +61,40 @@ public:
       throw std::length_error("Intrinsic_mesh::build: mesh too large for 32-bit indices");
 
     m_nv = number_of_vertices;
-    m_source.resize(3 * nf);
+    m_he.assign(3 * nf, Halfedge_record());
     for(std::size_t f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
         if(corners[f][i] >= m_nv)
           throw std::invalid_argument("Intrinsic_mesh::build: vertex index out of range");
-        m_source[3 * f + i] = corners[f][i];
+        m_he[3 * f + i].source = corners[f][i];
       }
-    m_opposite = std::move(opposite);
-    m_length = std::move(length);
-
-    for(std::size_t h = 0; h < m_length.size(); ++h)
-      if(!(m_length[h] >= 0) || !std::isfinite(m_length[h]))
+    for(std::size_t h = 0; h < 3 * nf; ++h) {
+      if(!(length[h] >= 0) || !std::isfinite(length[h]))
         throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
+      m_he[h].length = length[h];
+      m_he[h].opposite = opposite[h];
+    }
 
     compute_face_frames();
     compute_vertex_data();
   }
 
   std::size_t number_of_vertices() const { return m_nv; }
-  std::size_t number_of_faces() const { return m_source.size() / 3; }
-  std::size_t number_of_halfedges() const { return m_source.size(); }
+  std::size_t number_of_faces() const { return m_he.size() / 3; }
+  std::size_t number_of_halfedges() const { return m_he.size(); }
 
   static Index next(Index h) { return (h % 3 == 2) ? h - 2 : h + 1; }
   static Index prev(Index h) { return (h % 3 == 0) ? h + 2 : h - 1; }
   static Index face(Index h) { return h / 3; }
   static Index halfedge(Index f, int i) { return 3 * f + Index(i); }
 
-  Index source(Index h) const { return m_source[h]; }
-  Index target(Index h) const { return m_source[next(h)]; }
-  Index apex(Index h) const { return m_source[prev(h)]; }
-  Index opposite(Index h) const { return m_opposite[h]; }
-  double length(Index h) const { return m_length[h]; }
-  double apex_x(Index h) const { return m_apex[2 * h]; }
-  double apex_y(Index h) const { return m_apex[2 * h + 1]; }
+  Index source(Index h) const { return m_he[h].source; }
+  Index target(Index h) const { return m_he[next(h)].source; }
+  Index apex(Index h) const { return m_he[prev(h)].source; }
+  Index opposite(Index h) const { return m_he[h].opposite; }
+  double length(Index h) const { return m_he[h].length; }
+  double apex_x(Index h) const { return m_he[h].apex_x; }
+  double apex_y(Index h) const { return m_he[h].apex_y; }
   /// true if face `f` has a (numerically) zero-length edge or breaks the
   /// triangle inequality: windows never cross it, its vertices are saddles.
   bool is_degenerate_face(Index f) const { return m_degenerate_face[f] != 0; }
@@ -114,30 +114,29 @@ public:
 private:
   void compute_face_frames()
   {
-    const std::size_t nh = m_source.size();
-    m_apex.assign(2 * nh, 0.);
+    const std::size_t nh = m_he.size();
     m_degenerate_face.assign(nh / 3, 0);
     double sum = 0;
-    for(std::size_t h = 0; h < nh; ++h) sum += m_length[h];
+    for(std::size_t h = 0; h < nh; ++h) sum += m_he[h].length;
     m_mean_length = nh ? sum / double(nh) : 0.;
 
     for(std::size_t f = 0; f < nh / 3; ++f) {
       for(int i = 0; i < 3; ++i) {
         const Index h = Index(3 * f + i);
-        const double a = m_length[h];         // base
-        const double b = m_length[prev(h)];   // apex -> source(h)
-        const double c = m_length[next(h)];   // target(h) -> apex
+        const double a = m_he[h].length;         // base
+        const double b = m_he[prev(h)].length;   // apex -> source(h)
+        const double c = m_he[next(h)].length;   // target(h) -> apex
         if(!(a > 0)) { m_degenerate_face[f] = 1; continue; }
         const double x = (a * a + b * b - c * c) / (2 * a);
         const double y2 = b * b - x * x;
-        m_apex[2 * h] = x;
-        m_apex[2 * h + 1] = y2 > 0 ? std::sqrt(y2) : 0.;
+        m_he[h].apex_x = x;
+        m_he[h].apex_y = y2 > 0 ? std::sqrt(y2) : 0.;
       }
       // Degenerate when an edge is negligible against the longest one or the
       // triangle inequality fails beyond rounding.  Zero-height faces with
       // proper edges (needles, caps) are not degenerate: windows cross them as
       // the limit of thin triangles.
-      const double l0 = m_length[3 * f], l1 = m_length[3 * f + 1], l2 = m_length[3 * f + 2];
+      const double l0 = m_he[3 * f].length, l1 = m_he[3 * f + 1].length, l2 = m_he[3 * f + 2].length;
       const double lmax = std::max(l0, std::max(l1, l2));
       const double lmin = std::min(l0, std::min(l1, l2));
       if(!(lmin > 1e-12 * lmax) || lmax > (l0 + l1 + l2 - lmax) * (1 + 1e-12))
@@ -155,20 +154,20 @@ private:
 
   void compute_vertex_data()
   {
-    const std::size_t nh = m_source.size();
+    const std::size_t nh = m_he.size();
     const double two_pi = 2 * 3.14159265358979323846;
     m_angle_sum.assign(m_nv, 0.);
     m_vflags.assign(m_nv, 0);
     std::vector<char> touches_degenerate(m_nv, 0);
     std::vector<char> has_face(m_nv, 0);
     for(std::size_t h = 0; h < nh; ++h) {
-      const Index v = m_source[h];
+      const Index v = m_he[h].source;
       has_face[v] = 1;
       // angle at source(h), between h and prev(h)
-      m_angle_sum[v] += corner_angle(m_length[next(Index(h))], m_length[h], m_length[prev(Index(h))]);
-      if(m_opposite[h] == null_index) {
-        m_vflags[m_source[h]] |= BORDER;
-        m_vflags[m_source[next(Index(h))]] |= BORDER;
+      m_angle_sum[v] += corner_angle(m_he[next(Index(h))].length, m_he[h].length, m_he[prev(Index(h))].length);
+      if(m_he[h].opposite == null_index) {
+        m_vflags[m_he[h].source] |= BORDER;
+        m_vflags[m_he[next(Index(h))].source] |= BORDER;
       }
       if(m_degenerate_face[h / 3]) touches_degenerate[v] = 1;
     }
@@ -185,18 +184,23 @@ private:
     }
     // CSR of outgoing halfedges
     m_out_begin.assign(m_nv + 1, 0);
-    for(std::size_t h = 0; h < nh; ++h) ++m_out_begin[m_source[h] + 1];
+    for(std::size_t h = 0; h < nh; ++h) ++m_out_begin[m_he[h].source + 1];
     for(std::size_t v = 0; v < m_nv; ++v) m_out_begin[v + 1] += m_out_begin[v];
     m_out.resize(nh);
     std::vector<Index> fill(m_out_begin.begin(), m_out_begin.end() - 1);
-    for(std::size_t h = 0; h < nh; ++h) m_out[fill[m_source[h]]++] = Index(h);
+    for(std::size_t h = 0; h < nh; ++h) m_out[fill[m_he[h].source]++] = Index(h);
   }
 
   std::size_t m_nv = 0;
-  std::vector<Index> m_source;       // per halfedge
-  std::vector<Index> m_opposite;     // per halfedge
-  std::vector<double> m_length;      // per halfedge
-  std::vector<double> m_apex;        // per halfedge, (x,y)
+  // everything per halfedge in one 32-byte record: the propagation reads a
+  // halfedge's length, frame, opposite and source together, and the three
+  // halfedges of a face are adjacent
+  struct Halfedge_record
+  {
+    double length = 0, apex_x = 0, apex_y = 0;
+    Index source = null_index, opposite = null_index;
+  };
+  std::vector<Halfedge_record> m_he;
   std::vector<char> m_degenerate_face;
   std::vector<double> m_angle_sum;   // per vertex
   std::vector<unsigned char> m_vflags;

@@ -64,6 +64,7 @@ class Xin_Wang_propagation
   {
     double key;
     Index id;  // window id (ICH) or halfedge id (EDGE_BATCHED), or vertex | vertex_bit
+    Index hint = null_index;  // EDGE_BATCHED: a window of the batch, to prefetch
     bool operator>(const Event& o) const { return key > o.key || (key == o.key && id > o.id); }
   };
   static constexpr Index vertex_bit = Index(1) << 31;
@@ -91,10 +92,7 @@ public:
     : m_mesh(mesh),
       m_dist(mesh.number_of_vertices(), infinity),
       m_label(mesh.number_of_vertices(), null_index),
-      m_best_apex(mesh.number_of_halfedges(), std::make_pair(infinity, 0.)),
-      m_pending_head(mesh.number_of_halfedges(), null_index),
-      m_pending_key(mesh.number_of_halfedges(), infinity),
-      m_halfedge_touched(mesh.number_of_halfedges(), 0)
+      m_hstate(mesh.number_of_halfedges())
   {
     if(mesh.number_of_vertices() >= std::size_t(vertex_bit))
       throw std::length_error("Xin_Wang_propagation: too many vertices");
@@ -186,6 +184,15 @@ public:
       if(e.key > m_max_distance) { stop_key = m_max_distance; break; }
       if(!targets.empty() && targets.all_final(e.key, m_dist)) { stop_key = e.key; break; }
       m_queue.pop();
+      // With many sources the front is spread over the whole mesh: fetch the
+      // next batch's halfedge state and one of its windows while this one runs.
+      if(m_algorithm == EDGE_BATCHED && !m_queue.empty()) {
+        const Event& nx = m_queue.top();
+        if(!(nx.id & vertex_bit)) {
+          prefetch(&m_hstate[nx.id]);
+          if(nx.hint != null_index && nx.hint < m_windows.size()) prefetch(&m_windows[nx.hint]);
+        }
+      }
       if(e.id & vertex_bit) {
         const Index v = e.id & ~vertex_bit;
         if(e.key == m_dist[v]) process_vertex(v);
@@ -206,9 +213,10 @@ public:
         }
       } else {
         for(Index h : m_touched_halfedges) {
-          for(Index id = m_pending_head[h]; id != null_index; id = m_windows[id].next) release(id);
-          m_pending_head[h] = null_index;
-          m_pending_key[h] = infinity;
+          Halfedge_state& hs = m_hstate[h];
+          for(Index id = hs.pending_head; id != null_index; id = m_windows[id].next) release(id);
+          hs.pending_head = null_index;
+          hs.pending_key = infinity;
         }
         m_queue = decltype(m_queue)();
       }
@@ -286,10 +294,7 @@ private:
     for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
     m_touched_vertices.clear();
     for(Index h : m_touched_halfedges) {
-      m_best_apex[h] = std::make_pair(infinity, 0.);
-      m_pending_head[h] = null_index;
-      m_pending_key[h] = infinity;
-      m_halfedge_touched[h] = 0;
+      m_hstate[h] = Halfedge_state();
     }
     m_touched_halfedges.clear();
     m_windows.clear();
@@ -324,9 +329,9 @@ private:
     if(!m_keep_windows) m_free.push_back(id);
   }
 
-  void push(double key, Index id)
+  void push(double key, Index id, Index hint = null_index)
   {
-    m_queue.push(Event{key, id});
+    m_queue.push(Event{key, id, hint});
     m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_queue.size());
   }
 
@@ -360,52 +365,37 @@ private:
 
   static double hyp(double x, double y) { return std::sqrt(x * x + y * y); }
 
+  static void prefetch(const void* p)
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+  }
+
   void touch_halfedge(Index h)
   {
-    if(!m_halfedge_touched[h]) { m_halfedge_touched[h] = 1; m_touched_halfedges.push_back(h); }
+    if(!m_hstate[h].touched) { m_hstate[h].touched = 1; m_touched_halfedges.push_back(h); }
   }
 
   // Xin-Wang filter on the two endpoints v1 = source(h), v2 = target(h) of the
-  // window's own edge, as a trim.  With D1 = D(v1) (the length of an actual
-  // path to v1), f(x) = sigma + |s x| - (D1 + x) is non-increasing along the
-  // edge (f' = cos - 1 <= 0), so the points where the window is longer than the
-  // path through v1 form a prefix of the interval: cut it off at the root of f.
-  // No shortest path crosses the cut part through this window (a prefix of a
-  // shortest path is shortest), so nothing is lost.  Mirror for v2 (suffix).
-  // Returns false when nothing is left.
-  bool trim_by_edge_ends(Window& w) const
+  // window's own edge: with D1 = D(v1) (the length of an actual path to v1),
+  // f(x) = sigma + |s x| - (D1 + x) is non-increasing along the edge
+  // (f' = cos - 1 <= 0), so if the window is longer than the path through v1
+  // at its far end b1 it is longer everywhere; mirror for v2 at b0.  Such a
+  // window is on no shortest path (a prefix of a shortest path is shortest).
+  // (Trimming the interval to the root of f instead was tried: 5% faster, but
+  // it lost the shortest path to vertex 4157 of mech-holes-shark with 1000
+  // face sources, seed 7919001, both schemes; the cause is not understood.)
+  bool survives_edge_ends(const Window& w) const
   {
     const Index h = w.halfedge;
     const double L = m_mesh.length(h);
     const double D1 = m_dist[m_mesh.source(h)], D2 = m_dist[m_mesh.target(h)];
-    if(D1 < infinity) {
-      const double dB = w.sigma + hyp(w.b1 - w.sx, w.sy);
-      if(longer(dB, D1 + w.b1)) return false;
-      const double dA = w.sigma + hyp(w.b0 - w.sx, w.sy);
-      if(longer(dA, D1 + w.b0)) {
-        // root of sigma + sqrt((x-sx)^2 + sy^2) = D1 + x, with k = D1 - sigma:
-        // x = (rho^2 - k^2) / (2 (k + sx)), rho = |s| (k + sx > 0 since f(b1) <= 0)
-        const double k = D1 - w.sigma, rho = hyp(w.sx, w.sy), den = 2 * (k + w.sx);
-        if(den > 0) {
-          const double x = (rho - k) * (rho + k) / den - 1e-12 * L;
-          if(x > w.b0) w.b0 = std::min(x, w.b1);
-        }
-      }
-    }
-    if(D2 < infinity) {
-      const double dA = w.sigma + hyp(w.b0 - w.sx, w.sy);
-      if(longer(dA, D2 + (L - w.b0))) return false;
-      const double dB = w.sigma + hyp(w.b1 - w.sx, w.sy);
-      if(longer(dB, D2 + (L - w.b1))) {
-        const double sx = L - w.sx;  // mirrored frame, v2 at the origin
-        const double k = D2 - w.sigma, rho = hyp(sx, w.sy), den = 2 * (k + sx);
-        if(den > 0) {
-          const double x = L - ((rho - k) * (rho + k) / den - 1e-12 * L);
-          if(x < w.b1) w.b1 = std::max(x, w.b0);
-        }
-      }
-    }
-    return w.b1 - w.b0 > 1e-12 * L;
+    if(D1 < infinity && longer(w.sigma + hyp(w.b1 - w.sx, w.sy), D1 + w.b1)) return false;
+    if(D2 < infinity && longer(w.sigma + hyp(w.b0 - w.sx, w.sy), D2 + (L - w.b0))) return false;
+    return true;
   }
 
   // A vertex c at (cx, +-cy) in the window's frame with an edge-free straight
@@ -437,10 +427,19 @@ private:
     return dominated_by_point(w, m_mesh.apex_x(h), m_mesh.apex_y(h), m_dist[m_mesh.apex(h)]);
   }
 
-  // all vertex filters; may shrink the window; false if it is useless
+  // The third corner of the face behind (across the window's edge) reaches
+  // every point of the edge straight through that face.
+  bool dominated_by_behind(const Window& w) const
+  {
+    const Index o = m_mesh.opposite(w.halfedge);
+    if(o == null_index) return false;
+    return dominated_by_point(w, m_mesh.length(o) - m_mesh.apex_x(o), m_mesh.apex_y(o), m_dist[m_mesh.apex(o)]);
+  }
+
+  // all vertex filters; false if the window is useless
   bool prune_by_vertices(Window& w) const
   {
-    return trim_by_edge_ends(w) && !dominated_by_apex(w);
+    return survives_edge_ends(w) && !dominated_by_apex(w) && !dominated_by_behind(w);
   }
 
   // ------------------------------------------------------------ seeding
@@ -537,15 +536,25 @@ private:
   {
     const Index h = w.halfedge;
     const double L = m_mesh.length(h);
-    if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0) || !prune_by_vertices(w)) return;
+    if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0)) return;
+    if(m_algorithm == ICH) {
+      if(!prune_by_vertices(w)) return;
+      const double key = window_key(w);
+      if(key <= m_max_distance) push(key, allocate(w));
+      return;
+    }
+    // EDGE_BATCHED: the vertex filters run when the batch is propagated (and,
+    // cheaply, here)
+    if(m_offer_filter == 1 && !survives_edge_ends(w)) return;
+    if(m_offer_filter == 2 && !prune_by_vertices(w)) return;
     const double key = window_key(w);
     if(key > m_max_distance) return;
-    if(m_algorithm == ICH) { push(key, allocate(w)); return; }
     const Index id = allocate(w);
     touch_halfedge(h);
-    m_windows[id].next = m_pending_head[h];
-    m_pending_head[h] = id;
-    if(key < m_pending_key[h]) { m_pending_key[h] = key; push(key, h); }
+    Halfedge_state& hs = m_hstate[h];
+    m_windows[id].next = hs.pending_head;
+    hs.pending_head = id;
+    if(key < hs.pending_key) { hs.pending_key = key; push(key, h, id); }
   }
 
   void process_vertex(Index v)
@@ -570,17 +579,17 @@ private:
     bool left = xs > w.b0, right = xs < w.b1;
     if(left && right) {
       const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
-      std::pair<double, double>& best = m_best_apex[h];
       touch_halfedge(h);
-      if(dc < best.first && longer(best.first, dc)) {  // a clearly better window: it may split
-        best = std::make_pair(dc, xs);
+      Halfedge_state& best = m_hstate[h];
+      if(dc < best.apex_dist && longer(best.apex_dist, dc)) {  // a clearly better window: it may split
+        best.apex_dist = dc; best.apex_x = xs;
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
           push_vertex_event(c, dc);
       } else {
         // One angle, one split: a window reaching the apex later than the
         // recorded one keeps only the child on its own side of the winner's ray.
-        if(xs < best.second) right = false; else left = false;
+        if(xs < best.apex_x) right = false; else left = false;
       }
     }
     if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
@@ -590,11 +599,12 @@ private:
   // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
   void process_halfedge(Index h, double key)
   {
-    if(key != m_pending_key[h] || m_pending_head[h] == null_index) return;  // stale
+    Halfedge_state& hs = m_hstate[h];
+    if(key != hs.pending_key || hs.pending_head == null_index) return;  // stale
     m_batch.clear();
-    for(Index id = m_pending_head[h]; id != null_index; id = m_windows[id].next) m_batch.push_back(id);
-    m_pending_head[h] = null_index;
-    m_pending_key[h] = infinity;
+    for(Index id = hs.pending_head; id != null_index; id = m_windows[id].next) m_batch.push_back(id);
+    hs.pending_head = null_index;
+    hs.pending_key = infinity;
 
     // vertex filters with the current bounds
     std::size_t n = 0;
@@ -603,6 +613,8 @@ private:
       else release(id);
     }
     m_batch.resize(n);
+    if(n > 1 && m_pairwise) trim_batch_pairwise(h);
+    n = m_batch.size();
 
     const double L = m_mesh.length(h);
     const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
@@ -623,17 +635,17 @@ private:
     }
     std::size_t winner = n;
     if(imin < n) {
-      std::pair<double, double>& best = m_best_apex[h];
       touch_halfedge(h);
-      if(dmin < best.first && longer(best.first, dmin)) {
-        best = std::make_pair(dmin, m_batch_xs[imin]);
+      Halfedge_state& best = m_hstate[h];
+      if(dmin < best.apex_dist && longer(best.apex_dist, dmin)) {
+        best.apex_dist = dmin; best.apex_x = m_batch_xs[imin];
         winner = imin;
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dmin, m_windows[m_batch[imin]].label, m_batch[imin]) && m_mesh.is_saddle(c))
           push_vertex_event(c, dmin);
       }
     }
-    const double best_x = m_best_apex[h].second;
+    const double best_x = m_hstate[h].apex_x;
     for(std::size_t i = 0; i < n; ++i) {
       const Index id = m_batch[i];
       const Window w = m_windows[id];
@@ -646,6 +658,60 @@ private:
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
+  }
+
+  // W1 is longer than W2 at every point of [a,b] (a subset of both intervals)?
+  // f(x) = |x s1| - |x s2| has one critical point on the edge line, where the
+  // line through s1 and s2 meets it (both images lie on the same side), so f is
+  // unimodal and its minimum over [a,b] is at a, b or that point.
+  static bool longer_on(const Window& w1, const Window& w2, double a, double b)
+  {
+    auto longer_at = [&](double x) {
+      return longer(w1.sigma + hyp(x - w1.sx, w1.sy), w2.sigma + hyp(x - w2.sx, w2.sy));
+    };
+    if(!longer_at(a) || !longer_at(b)) return false;
+    if(w1.sy != w2.sy) {
+      const double x = (w2.sx * w1.sy - w1.sx * w2.sy) / (w1.sy - w2.sy);
+      if(x > a && x < b && !longer_at(x)) return false;
+    }
+    return true;
+  }
+
+  // Windows of one batch against each other: where another window of the same
+  // halfedge is shorter over the whole overlap, the overlap is cut from the
+  // window if it is a prefix or a suffix of its interval (or all of it).  The
+  // cut points are reached by a strictly shorter actual path, so no shortest
+  // path crosses them through the cut window.
+  void trim_batch_pairwise(Index h)
+  {
+    const double tol = 1e-12 * m_mesh.length(h);
+    std::sort(m_batch.begin(), m_batch.end(),
+              [&](Index a, Index b) { return m_windows[a].b0 < m_windows[b].b0; });
+    const std::size_t n = m_batch.size();
+    for(std::size_t i = 0; i < n; ++i) {
+      Window& wi = m_windows[m_batch[i]];
+      const std::size_t jend = m_pairwise == 1 ? std::min(n, i + 2) : n;
+      for(std::size_t j = i + 1; j < jend && wi.b1 - wi.b0 > tol; ++j) {
+        Window& wj = m_windows[m_batch[j]];
+        if(!(wj.b1 - wj.b0 > tol)) continue;
+        const double a = std::max(wi.b0, wj.b0), b = std::min(wi.b1, wj.b1);
+        if(!(b - a > tol)) { if(wj.b0 >= wi.b1) break; continue; }
+        if(longer_on(wi, wj, a, b)) {
+          if(a <= wi.b0) wi.b0 = b;        // prefix (or all) of wi
+          else if(b >= wi.b1) wi.b1 = a;   // suffix
+        } else if(longer_on(wj, wi, a, b)) {
+          if(a <= wj.b0) wj.b0 = b;
+          else if(b >= wj.b1) wj.b1 = a;
+        }
+      }
+    }
+    std::size_t k = 0;
+    for(Index id : m_batch) {
+      const Window& w = m_windows[id];
+      if(w.b1 - w.b0 > tol) m_batch[k++] = id;
+      else release(id);
+    }
+    m_batch.resize(k);
   }
 
   // Child of `w` over the face edge `e` (prev(h): apex -> source(h), or next(h):
@@ -682,12 +748,6 @@ private:
     b0 = std::max(0., std::min(Lg, b0));
     b1 = std::max(0., std::min(Lg, b1));
     Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index};
-    // the third corner of the face left behind (target(h) for the left child,
-    // source(h) for the right one) reaches g's edge straight across that face
-    double vX, vY;
-    to_g(is_left ? L : 0., 0., vX, vY);
-    const Index v3 = is_left ? m_mesh.target(Intrinsic_mesh::next(e)) : m_mesh.source(Intrinsic_mesh::prev(e));
-    if(dominated_by_point(c, vX, vY, m_dist[v3])) return;
     offer(c);
   }
 
@@ -896,14 +956,27 @@ private:
   std::vector<double> m_dist;
   std::vector<Index> m_label;
   std::vector<Index> m_touched_vertices;
-  std::vector<std::pair<double, double> > m_best_apex;  // per halfedge: (apex distance, x of its ray)
+  struct Halfedge_state  // one cache line half: everything the propagation keeps per halfedge
+  {
+    double apex_dist = infinity;     // best distance seen at the apex of the face ahead ...
+    double apex_x = 0;               // ... and where its ray crossed the edge (one angle, one split)
+    double pending_key = infinity;   // smallest key of the windows waiting on it (EDGE_BATCHED)
+    Index pending_head = null_index; // those windows, linked through Window::next
+    Index touched = 0;
+  };
+  std::vector<Halfedge_state> m_hstate;
   std::vector<Index> m_touched_halfedges;
-  std::vector<Index> m_pending_head;      // per halfedge: windows waiting to cross its face (EDGE_BATCHED)
-  std::vector<double> m_pending_key;      // per halfedge: smallest key among them
-  std::vector<unsigned char> m_halfedge_touched;
   std::vector<Index> m_batch;
   std::vector<double> m_batch_xs;
   Algorithm m_algorithm = EDGE_BATCHED;
+  // Tuning, measured on bunny00 / refined_elephant / armadillo with 1, 100 and
+  // 2000 sources (CPU time): trimming the windows of a batch against each other
+  // (1: neighbours after sorting, 2: all overlapping pairs) removes up to 25%
+  // of the windows but costs more than it saves, so it is off; at creation
+  // only the edge-end filter runs (1; 0: none, 2: all vertex filters), which
+  // keeps the queue small with many sources.
+  int m_pairwise = 0;
+  int m_offer_filter = 1;
 
   std::vector<Window> m_windows;
   std::vector<Index> m_free;
