@@ -156,6 +156,12 @@ std::string temporary_name(const std::string& path)
 void write_atomically(const std::string& path, const std::function<bool(const std::string&)>& write)
 {
   const std::string tmp = temporary_name(path);
+  {
+    // check first, so that CGAL's writers print nothing of their own
+    FILE* probe = std::fopen(tmp.c_str(), "w");
+    if(!probe) throw Input_error("cannot write '" + path + "'");
+    std::fclose(probe);
+  }
   bool ok = false;
   try { ok = write(tmp); } catch(...) { ok = false; }
   if(!ok) { std::remove(tmp.c_str()); throw Input_error("cannot write '" + path + "'"); }

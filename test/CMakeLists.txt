@@ -103,3 +103,13 @@ set_tests_properties(data.configure_without_tarball PROPERTIES LABELS "install" 
 
 # geodesic Voronoi diagram and Delaunay triangulation: validity, SMSP labels, 2D Delaunay, exact edges
 smgd_add_test_executable(test_geodesic_Delaunay test_geodesic_Delaunay.cpp)
+
+# the geodesic_delaunay program: results, formats and bad input (examples/ is added after
+# test/, so the target does not exist yet here: test the option, not the target)
+if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
+  add_test(NAME cli.geodesic_delaunay
+           COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:geodesic_delaunay>
+                   -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_geodesic_delaunay
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/geodesic_delaunay_cli.cmake")
+  set_tests_properties(cli.geodesic_delaunay PROPERTIES LABELS "cli")
+endif()
