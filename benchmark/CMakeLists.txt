@@ -16,3 +16,6 @@ smgd_add_benchmark(benchmark_vertex_angle_sums benchmark_vertex_angle_sums.cpp)
 smgd_add_benchmark(benchmark_exact_geodesic benchmark_exact_geodesic.cpp)
 
 # --- add further benchmarks here ----------------------------------------------------------------
+
+# geodesic Voronoi labelling + Delaunay dual + validity, 600 to 10,000 samples
+smgd_add_benchmark(benchmark_geodesic_Delaunay benchmark_geodesic_Delaunay.cpp)
