@@ -636,3 +636,44 @@ TEST(Exact_geodesics, face_location_at_a_vertex_equals_the_vertex_source)
 }
 
 } // namespace
+
+namespace {
+
+// The ICH scheme (one window at a time, the paper's order) stays available as the
+// reference mode of the engine: it must give the distances and labels of the
+// default (batched) scheme, which the tests above check against SMSP.
+TEST(Exact_geodesics, ich_mode_equals_default_mode)
+{
+  namespace I = SMGD::internal;
+  for(const char* name : {"elephant", "mech-holes-shark", "handle", "blobby_3cc"}) {
+    const Mesh& m = cached_mesh(name);
+    const double diag = bbox_diagonal(m);
+    I::Intrinsic_mesh im;
+    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
+                            [&](Mesh::Halfedge_index h) {
+                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+                            }, im);
+    for(bool face_sources : {false, true}) {
+      I::Xin_Wang_propagation batched(im), ich(im);
+      ich.set_algorithm(I::Xin_Wang_propagation::ICH);
+      if(face_sources) {
+        const std::vector<Face_location> fs = random_face_points(m, 300, 71);
+        for(std::size_t i = 0; i < fs.size(); ++i)
+          for(I::Xin_Wang_propagation* p : {&batched, &ich})
+            p->add_face_source(I::Index(std::size_t(fs[i].first)), fs[i].second[0], fs[i].second[1], fs[i].second[2], I::Index(i));
+      } else {
+        const std::vector<vertex_descriptor> vs = random_vertices(m, 30, 73);
+        for(std::size_t i = 0; i < vs.size(); ++i)
+          for(I::Xin_Wang_propagation* p : {&batched, &ich}) p->add_vertex_source(I::Index(std::size_t(vs[i])), I::Index(i));
+      }
+      batched.propagate();
+      ich.propagate();
+      for(vertex_descriptor v : vertices(m)) {
+        ASSERT_TRUE(close(ich.distance(I::Index(std::size_t(v))), batched.distance(I::Index(std::size_t(v))), diag))
+          << name << " vertex " << std::size_t(v);
+      }
+    }
+  }
+}
+
+} // namespace

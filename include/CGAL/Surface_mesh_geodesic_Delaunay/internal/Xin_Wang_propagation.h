@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -58,6 +59,7 @@ class Xin_Wang_propagation
     Index parent;    // parent window, or null_index when emitted by a (pseudo-)source
     Index origin;    // pseudo-source vertex when parent == null_index (null for a face source)
     Index next;      // next pending window on the same halfedge (EDGE_BATCHED)
+    bool may_hold_source; // the cone from the image to the interval may contain a face source
   };
 
   struct Event
@@ -175,6 +177,7 @@ public:
       relax_vertex(vs.first, 0., vs.second, null_index);
       push_vertex_event(vs.first, 0.);  // sources emit even when not saddles
     }
+    mark_source_faces();
     for(const Face_source& fs : m_face_sources) seed_face_source(fs);
 
     double stop_key = infinity;
@@ -202,7 +205,9 @@ public:
         process_halfedge(e.id, e.key);
       }
     }
-    // what was not settled is not reported
+    // what was not settled is not reported (the queue may run dry before any
+    // key exceeds the radius: windows beyond it are never queued)
+    stop_key = std::min(stop_key, m_max_distance);
     if(stop_key < infinity) {
       for(Index v : m_touched_vertices)
         if(!(m_dist[v] <= stop_key)) { m_dist[v] = infinity; m_label[v] = null_index; }
@@ -444,6 +449,45 @@ private:
 
   // ------------------------------------------------------------ seeding
 
+  // One angle, one split (Chen-Han) drops the child of a losing window on the
+  // far side of the winner's ray to the apex.  Why that is safe: the winner's
+  // path to the apex crosses the loser's interval, so it enters the loser's
+  // cone (image -> interval) through a lateral side; from there on it is
+  // shorter than the loser's distance and cuts off every ray on the far side.
+  // A face source inside the loser's cone can start the winner's path inside
+  // it, with no lateral crossing (seen: handle with 1000 face sources), so
+  // such windows keep both children.  Vertices never lie inside a cone.
+  static bool one_split_applies(const Window& w) { return !w.may_hold_source; }
+
+  // faces holding a face source (a point on an edge counts for both faces)
+  void mark_source_faces()
+  {
+    m_source_face_label.clear();
+    for(const Face_source& fs : m_face_sources) {
+      note_source_face(fs.face, fs.label);
+      for(int i = 0; i < 3; ++i) {
+        if(fs.w[(i + 2) % 3] != 0) continue;
+        const Index g = m_mesh.opposite(3 * fs.face + Index(i));
+        if(g != null_index) note_source_face(Intrinsic_mesh::face(g), fs.label);
+      }
+    }
+  }
+
+  void note_source_face(Index f, Index label)
+  {
+    auto it = m_source_face_label.find(f);
+    if(it == m_source_face_label.end()) m_source_face_label.emplace(f, label);
+    else if(it->second != label) it->second = null_index;  // several sources
+  }
+
+  // does face f hold a face source other than the one labelled `own` (null_index: any)?
+  bool face_holds_source(Index f, Index own) const
+  {
+    if(m_source_face_label.empty()) return false;
+    auto it = m_source_face_label.find(f);
+    return it != m_source_face_label.end() && (own == null_index || it->second != own);
+  }
+
   void emit_from_vertex(Index v, double d, Index label)
   {
     // relax the neighbours along edges, and put a window over each opposite edge
@@ -463,7 +507,8 @@ private:
       const Index g = m_mesh.opposite(e);
       if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v, null_index};
+      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v, null_index,
+               face_holds_source(Intrinsic_mesh::face(h), null_index)};
       offer(w);
     }
   }
@@ -516,7 +561,8 @@ private:
       double hx, hy;
       face_point_in_frame(f, wt, h, hx, hy);
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index, null_index};
+      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index, null_index,
+               face_holds_source(f, label)};
       offer(w);
     }
   }
@@ -588,8 +634,9 @@ private:
           push_vertex_event(c, dc);
       } else {
         // One angle, one split: a window reaching the apex later than the
-        // recorded one keeps only the child on its own side of the winner's ray.
-        if(xs < best.apex_x) right = false; else left = false;
+        // recorded one keeps only the child on its own side of the winner's ray
+        // (unless a face source may lie in its cone: see one_split_applies()).
+        if(one_split_applies(w)) { if(xs < best.apex_x) right = false; else left = false; }
       }
     }
     if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
@@ -654,7 +701,7 @@ private:
       else release(id);
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
-      if(left && right && i != winner) { if(xs < best_x) right = false; else left = false; }
+      if(left && right && i != winner && one_split_applies(w)) { if(xs < best_x) right = false; else left = false; }
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
@@ -747,7 +794,8 @@ private:
     else { b0 = (w.b0 > xs) ? hit(w.b0) : 0.; b1 = hit(w.b1); }
     b0 = std::max(0., std::min(Lg, b0));
     b1 = std::max(0., std::min(Lg, b1));
-    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index};
+    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index,
+             w.may_hold_source || face_holds_source(Intrinsic_mesh::face(w.halfedge), null_index)};
     offer(c);
   }
 
@@ -947,6 +995,7 @@ private:
   const Intrinsic_mesh& m_mesh;
   std::vector<std::pair<Index, Index> > m_vertex_sources;  // (vertex, label)
   std::vector<Face_source> m_face_sources;
+  std::unordered_map<Index, Index> m_source_face_label;  // face -> label of its source (null: several)
   std::vector<Index> m_targets;
   double m_max_distance = infinity;
   double m_stop_key = infinity;
