@@ -669,18 +669,34 @@ private:
 
   // one propagation per sample a with neighbours b > a, stopped at those neighbours; `f(k)` is
   // called for each such edge while the propagation from a is current
+  // The run is also bounded by a radius: d(a, b) <= D(u) + |uw| + D(w) for every mesh edge uw
+  // from cell a to cell b (the triangle inequality through the edge).
   template <class F>
   void for_each_edge_run(bool /*paths*/, F f)
   {
+    std::vector<double> bound(m_edges.size(), infinity());
+    auto sq = m_gt.compute_squared_distance_3_object();
+    for(const auto& e : m_mesh.topology.edges) {
+      const std::size_t a = m_label[e[0]], b = m_label[e[1]];
+      if(a == b || a == no_sample() || b == no_sample()) continue;
+      const std::size_t k = m_dual.pair_index(a, b);
+      const double l = std::sqrt(CGAL::to_double(sq(get(m_vpm, m_vertices[e[0]]), get(m_vpm, m_vertices[e[1]]))));
+      bound[k] = (std::min)(bound[k], m_distance[e[0]] + l + m_distance[e[1]]);
+    }
     std::size_t k = 0;
     while(k < m_edges.size()) {
       const std::size_t a = m_edges[k].first;
       std::size_t end = k;
       std::vector<vertex_descriptor> targets;
-      while(end < m_edges.size() && m_edges[end].first == a) targets.push_back(m_samples[m_edges[end++].second]);
+      double radius = 0;
+      while(end < m_edges.size() && m_edges[end].first == a) {
+        radius = (std::max)(radius, bound[end]);
+        targets.push_back(m_samples[m_edges[end++].second]);
+      }
       m_geodesics.clear_sources();
       m_geodesics.add_source(m_samples[a]);
       m_geodesics.set_target_vertices(targets);
+      if(std::isfinite(radius)) m_geodesics.set_max_distance(FT(radius * (1 + 1e-9) + 1e-9 * m_longest_edge));
       m_geodesics.propagate();
       for(; k < end; ++k) f(k);
     }
