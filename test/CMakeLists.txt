@@ -40,8 +40,9 @@ else()
   message(STATUS "OpenMesh not found (Debian package libopenmesh-dev): its geodesic test is not built")
 endif()
 
-# the geodesic_distances program: results, format and bad input
-if(TARGET geodesic_distances)
+# the geodesic_distances program: results, format and bad input (examples/ is added after
+# test/: test the option, not the target)
+if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
   add_test(NAME cli.geodesic_distances
            COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:geodesic_distances>
                    -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_geodesic_distances

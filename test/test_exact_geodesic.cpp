@@ -559,6 +559,20 @@ TEST(Exact_geodesics, stop_radius_and_targets)
   t.add_sources(src);
   t.set_target_vertices(targets);
   for(vertex_descriptor v : targets) EXPECT_EQ(t.distance(v), all[v]);
+  EXPECT_LT(t.statistics().windows_created, full_windows);
+
+  // targets next to a source: the run stops long before the full propagation
+  Geodesics near(m);
+  near.add_source(src[0]);
+  std::vector<vertex_descriptor> ring;
+  for(auto h : CGAL::halfedges_around_target(src[0], m)) ring.push_back(source(h, m));
+  near.set_target_vertices(ring);
+  for(vertex_descriptor v : ring) EXPECT_GT(near.distance(v), 0.);
+  Geodesics one(m);
+  one.add_source(src[0]);
+  one.propagate();
+  EXPECT_LT(near.statistics().windows_created * 20, one.statistics().windows_created);
+  for(vertex_descriptor v : ring) EXPECT_EQ(near.distance(v), one.distance(v));
   for(vertex_descriptor v : vertices(m)) {
     const double dv = t.distance(v);
     EXPECT_TRUE(dv == inf || dv == all[v]) << "a reported distance must be final";
@@ -640,11 +654,13 @@ TEST(Exact_geodesics, face_location_at_a_vertex_equals_the_vertex_source)
 namespace {
 
 // The ICH scheme (one window at a time, the paper's order) stays available as the
-// reference mode of the engine: it must give the distances and labels of the
-// default (batched) scheme, which the tests above check against SMSP.
-TEST(Exact_geodesics, ich_mode_equals_default_mode)
+// reference mode of the engine, beside the batched and bucketed schemes: all
+// give the distances of the default scheme, which the tests above check
+// against SMSP (the labels may differ only at ties).
+TEST(Exact_geodesics, all_propagation_schemes_agree)
 {
   namespace I = SMGD::internal;
+  typedef I::Xin_Wang_propagation P;
   for(const char* name : {"elephant", "mech-holes-shark", "handle", "blobby_3cc"}) {
     const Mesh& m = cached_mesh(name);
     const double diag = bbox_diagonal(m);
@@ -654,24 +670,28 @@ TEST(Exact_geodesics, ich_mode_equals_default_mode)
                               return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
                             }, im);
     for(bool face_sources : {false, true}) {
-      I::Xin_Wang_propagation batched(im), ich(im);
-      ich.set_algorithm(I::Xin_Wang_propagation::ICH);
+      P reference(im), ich(im), batched(im), bucketed(im), wide(im);
+      ich.set_algorithm(P::ICH);
+      batched.set_algorithm(P::EDGE_BATCHED);
+      bucketed.set_algorithm(P::BUCKETED);
+      wide.set_algorithm(P::BUCKETED);
+      wide.set_bucket_width_factor(10);
+      std::vector<P*> all = {&reference, &ich, &batched, &bucketed, &wide};
       if(face_sources) {
         const std::vector<Face_location> fs = random_face_points(m, 300, 71);
         for(std::size_t i = 0; i < fs.size(); ++i)
-          for(I::Xin_Wang_propagation* p : {&batched, &ich})
+          for(P* p : all)
             p->add_face_source(I::Index(std::size_t(fs[i].first)), fs[i].second[0], fs[i].second[1], fs[i].second[2], I::Index(i));
       } else {
         const std::vector<vertex_descriptor> vs = random_vertices(m, 30, 73);
         for(std::size_t i = 0; i < vs.size(); ++i)
-          for(I::Xin_Wang_propagation* p : {&batched, &ich}) p->add_vertex_source(I::Index(std::size_t(vs[i])), I::Index(i));
+          for(P* p : all) p->add_vertex_source(I::Index(std::size_t(vs[i])), I::Index(i));
       }
-      batched.propagate();
-      ich.propagate();
-      for(vertex_descriptor v : vertices(m)) {
-        ASSERT_TRUE(close(ich.distance(I::Index(std::size_t(v))), batched.distance(I::Index(std::size_t(v))), diag))
-          << name << " vertex " << std::size_t(v);
-      }
+      for(P* p : all) p->propagate();
+      for(std::size_t k = 1; k < all.size(); ++k)
+        for(vertex_descriptor v : vertices(m))
+          ASSERT_TRUE(close(all[k]->distance(I::Index(std::size_t(v))), reference.distance(I::Index(std::size_t(v))), diag))
+            << name << " scheme " << k << " vertex " << std::size_t(v);
     }
   }
 }

@@ -17,7 +17,7 @@ endfunction()
 macro(run name expect regex)
   execute_process(COMMAND "${PROGRAM}" ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(expect STREQUAL "ok")
+  if("${expect}" STREQUAL "ok")
     if(NOT rc EQUAL 0)
       fail("${name}: exit ${rc}, stderr: ${err}")
     endif()

@@ -79,7 +79,12 @@ public:
   /// but the windows waiting on a halfedge are propagated together when the
   /// smallest of them is the smallest in the queue, so that they can be
   /// trimmed against each other and the queue holds halfedges, not windows.
-  enum Algorithm { ICH, EDGE_BATCHED };
+  /// BUCKETED: EDGE_BATCHED with the priority queue replaced by buckets of
+  /// distance (width: a multiple of the mean edge length), each bucket processed
+  /// in halfedge order for memory locality.  The pruning rules only use upper
+  /// bounds and real paths, so they hold in any processing order; the order
+  /// changes how much is pruned, not the result.
+  enum Algorithm { ICH, EDGE_BATCHED, BUCKETED };
 
   struct Statistics
   {
@@ -159,8 +164,10 @@ public:
   /// keep all useful windows, for point queries and path tracing
   void set_keep_windows(bool b) { m_keep_windows = b; m_dirty = true; }
 
-  /// the propagation scheme (default: EDGE_BATCHED, the fastest); both are exact
+  /// the propagation scheme (default: BUCKETED, the fastest measured); all are exact
   void set_algorithm(Algorithm a) { m_algorithm = a; m_dirty = true; }
+  /// BUCKETED: bucket width as a multiple of the mean edge length
+  void set_bucket_width_factor(double f) { m_bucket_factor = f > 0 ? f : 1; m_dirty = true; }
   Algorithm algorithm() const { return m_algorithm; }
 
   bool has_sources() const { return !m_vertex_sources.empty() || !m_face_sources.empty(); }
@@ -182,10 +189,11 @@ public:
 
     double stop_key = infinity;
     Target_tracker targets(m_targets);
+    if(m_algorithm == BUCKETED) run_buckets(targets, stop_key);
     while(!m_queue.empty()) {
       const Event e = m_queue.top();
       if(e.key > m_max_distance) { stop_key = m_max_distance; break; }
-      if(!targets.empty() && targets.all_final(e.key, m_dist)) { stop_key = e.key; break; }
+      if(!targets.empty() && targets.all_final(e.key, m_dist, m_touched_vertices.size())) { stop_key = e.key; break; }
       m_queue.pop();
       // With many sources the front is spread over the whole mesh: fetch the
       // next batch's halfedge state and one of its windows while this one runs.
@@ -224,6 +232,7 @@ public:
           hs.pending_key = infinity;
         }
         m_queue = decltype(m_queue)();
+        m_buckets.clear();
       }
     }
     m_stop_key = stop_key;
@@ -281,13 +290,22 @@ private:
   struct Target_tracker
   {
     const std::vector<Index>& targets;
-    double cached_max = -1;
+    double cached_max = infinity;  // an upper bound of the targets' largest distance
+    std::size_t checked_at = 0;    // number of reached vertices at the last scan
+    bool scanned = false;
     explicit Target_tracker(const std::vector<Index>& t) : targets(t) {}
     bool empty() const { return targets.empty(); }
-    // all targets are final once the smallest queued key reaches their distances
-    bool all_final(double key, const std::vector<double>& dist)
+    // All targets are final once the smallest unprocessed key reaches their
+    // distances.  Distances only decrease, so the scan is repeated only when
+    // the key passes the last bound, or, while a target is unreached, once as
+    // many new vertices as there are targets were reached (amortised O(1)).
+    bool all_final(double key, const std::vector<double>& dist, std::size_t reached)
     {
-      if(cached_max >= 0 && key < cached_max) return false;
+      if(scanned && !(key >= cached_max) &&
+         (cached_max < infinity || reached < checked_at + targets.size()))
+        return false;
+      scanned = true;
+      checked_at = reached;
       cached_max = 0;
       for(Index t : targets) cached_max = std::max(cached_max, dist[t]);
       return key >= cached_max;
@@ -309,7 +327,37 @@ private:
     m_halfedge_window_begin.clear();
     m_halfedge_windows.clear();
     m_queue = decltype(m_queue)();
+    m_buckets.clear();
+    m_bucket_current = 0;
+    m_bucket_width = std::max(m_bucket_factor * m_mesh.mean_edge_length(), 1e-300);
     m_live = 0;
+  }
+
+  // BUCKETED main loop: bucket i holds the events with keys in
+  // [i w, (i+1) w); its lower end bounds every key not yet processed, which is
+  // what the stop radius and the target set need.
+  void run_buckets(Target_tracker& targets, double& stop_key)
+  {
+    for(m_bucket_current = 0; m_bucket_current < m_buckets.size(); ) {
+      if(m_buckets[m_bucket_current].empty()) { ++m_bucket_current; continue; }
+      const double lower = double(m_bucket_current) * m_bucket_width;
+      if(lower > m_max_distance) { stop_key = m_max_distance; return; }
+      if(!targets.empty() && targets.all_final(lower, m_dist, m_touched_vertices.size())) { stop_key = lower; return; }
+      m_bucket_work.clear();
+      m_bucket_work.swap(m_buckets[m_bucket_current]);
+      std::sort(m_bucket_work.begin(), m_bucket_work.end(),
+                [](const Event& a, const Event& b) { return a.id < b.id || (a.id == b.id && a.key < b.key); });
+      m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_bucket_work.size());
+      for(const Event& e : m_bucket_work) {
+        if(e.key > m_max_distance) continue;  // left pending; released at the end
+        if(e.id & vertex_bit) {
+          const Index v = e.id & ~vertex_bit;
+          if(e.key == m_dist[v]) process_vertex(v);
+        } else {
+          process_halfedge(e.id, e.key);
+        }
+      }
+    }
   }
 
   Index allocate(const Window& w)
@@ -336,6 +384,16 @@ private:
 
   void push(double key, Index id, Index hint = null_index)
   {
+    if(m_algorithm == BUCKETED) {
+      // keys never fall below the bucket being processed (children are farther
+      // than their parents); the clamp only guards against rounding
+      const double b = std::floor(key / m_bucket_width);
+      std::size_t i = b < double(max_buckets) ? std::size_t(b) : max_buckets;
+      i = std::max(i, m_bucket_current);
+      if(i >= m_buckets.size()) m_buckets.resize(i + 1);
+      m_buckets[i].push_back(Event{key, id, hint});
+      return;
+    }
     m_queue.push(Event{key, id, hint});
     m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_queue.size());
   }
@@ -1017,7 +1075,7 @@ private:
   std::vector<Index> m_touched_halfedges;
   std::vector<Index> m_batch;
   std::vector<double> m_batch_xs;
-  Algorithm m_algorithm = EDGE_BATCHED;
+  Algorithm m_algorithm = BUCKETED;
   // Tuning, measured on bunny00 / refined_elephant / armadillo with 1, 100 and
   // 2000 sources (CPU time): trimming the windows of a batch against each other
   // (1: neighbours after sorting, 2: all overlapping pairs) removes up to 25%
@@ -1033,6 +1091,12 @@ private:
   std::vector<Index> m_vertex_parent;
   std::vector<Index> m_halfedge_window_begin, m_halfedge_windows;
   std::priority_queue<Event, std::vector<Event>, std::greater<Event> > m_queue;
+  static constexpr std::size_t max_buckets = std::size_t(1) << 24;
+  std::vector<std::vector<Event> > m_buckets;   // BUCKETED
+  std::vector<Event> m_bucket_work;
+  std::size_t m_bucket_current = 0;
+  double m_bucket_width = 1;
+  double m_bucket_factor = 1;  // bucket width / mean edge length
   std::size_t m_live = 0;
   Statistics m_stats;
 };
