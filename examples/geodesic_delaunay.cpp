@@ -30,6 +30,8 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
+#include "command_line_support.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -54,7 +56,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace {
 
@@ -64,53 +65,20 @@ typedef Mesh::Vertex_index vertex_descriptor;
 typedef CGAL::Surface_mesh_geodesic_Delaunay::Geodesic_Delaunay_triangulation_3<Mesh> DT;
 namespace SMGD = CGAL::Surface_mesh_geodesic_Delaunay;
 
-struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
-struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
+using smgd_cli::Input_error;
+using smgd_cli::Usage_error;
+using smgd_cli::parse_unsigned;
+using smgd_cli::write_atomically;
 
 const char* const usage =
   "usage: geodesic_delaunay INPUT --samples N [--seed S] [--sampling random|farthest] [--sample-file FILE] "
   "[--repair] [--voronoi OUT.ply] [--delaunay OUT.off] [--delaunay-edges OUT.txt] [--voronoi-edges OUT.txt]";
 
-unsigned long long parse_unsigned(const std::string& s, const std::string& what)
-{
-  if(s.empty() || s[0] == '-' || s[0] == '+')
-    throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if(errno != 0 || end == s.c_str() || *end != '\0')
-    throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
-  return v;
-}
-
-// Reads the file as a polygon soup so that vertex i is the i-th point of the file.
+// vertex i is the i-th point of the file
 void read_mesh(const std::string& path, Mesh& mesh)
 {
-  std::ifstream probe(path);
-  if(!probe) throw Input_error("cannot open '" + path + "'");
-  probe.close();
-  std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons))
-    throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
-  if(polygons.empty()) throw Input_error("'" + path + "' has no face");
-  for(const K::Point_3& p : points)
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Input_error("'" + path + "' has a vertex with a NaN or infinite coordinate");
-  for(std::size_t j = 0; j < polygons.size(); ++j) {
-    if(polygons[j].size() != 3)
-      throw Input_error("face " + std::to_string(j) + " of '" + path + "' has " +
-                        std::to_string(polygons[j].size()) +
-                        " vertices: only triangle meshes are supported (triangulate first)");
-    for(std::size_t i : polygons[j])
-      if(i >= points.size()) throw Input_error("face " + std::to_string(j) + " refers to a missing vertex");
-  }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Input_error("'" + path + "' is not an oriented 2-manifold triangle mesh "
-                      "(non-manifold edges or vertices, or inconsistent orientation)");
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if(num_vertices(mesh) != points.size() || num_faces(mesh) != polygons.size())
-    throw Input_error("'" + path + "': the mesh could not be built in file order");
+  smgd_cli::read_triangle_mesh_in_file_order(path, mesh, polygons);
 }
 
 std::vector<vertex_descriptor> read_sample_file(const std::string& path, const Mesh& mesh)
@@ -140,35 +108,6 @@ std::vector<vertex_descriptor> read_sample_file(const std::string& path, const M
   }
   if(out.empty()) throw Input_error("the sample file '" + path + "' lists no sample");
   return out;
-}
-
-// the temporary name keeps the extension (CGAL picks the format by it)
-std::string temporary_name(const std::string& path)
-{
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  const std::string tag = ".tmp" + std::to_string(::getpid());
-  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + tag;
-  return path.substr(0, dot) + tag + path.substr(dot);
-}
-
-// writes with `write(temporary path)`, then renames; throws on failure
-void write_atomically(const std::string& path, const std::function<bool(const std::string&)>& write)
-{
-  const std::string tmp = temporary_name(path);
-  {
-    // check first, so that CGAL's writers print nothing of their own
-    FILE* probe = std::fopen(tmp.c_str(), "w");
-    if(!probe) throw Input_error("cannot write '" + path + "'");
-    std::fclose(probe);
-  }
-  bool ok = false;
-  try { ok = write(tmp); } catch(...) { ok = false; }
-  if(!ok) { std::remove(tmp.c_str()); throw Input_error("cannot write '" + path + "'"); }
-  if(std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Input_error("cannot write '" + path + "'");
-  }
 }
 
 bool write_polylines(const std::string& path, const std::vector<std::vector<K::Point_3> >& lines)

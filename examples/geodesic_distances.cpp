@@ -15,6 +15,8 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 
+#include "command_line_support.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -37,7 +39,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace {
 
@@ -45,64 +46,14 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef CGAL::Surface_mesh_geodesic_Delaunay::Exact_geodesic_distances_3<Mesh> Geodesics;
 
-struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
-struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
+using smgd_cli::Input_error;
+using smgd_cli::Usage_error;
+using smgd_cli::parse_double;
+using smgd_cli::parse_unsigned;
 
 const char* const usage =
   "usage: geodesic_distances INPUT (--sources FILE | --source-vertices I,J,... | "
   "--random-sources N [--seed S]) [--output FILE] [--max-distance R]";
-
-unsigned long long parse_unsigned(const std::string& s, const std::string& what)
-{
-  if(s.empty() || s[0] == '-' || s[0] == '+')
-    throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if(errno != 0 || end == s.c_str() || *end != '\0')
-    throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
-  return v;
-}
-
-double parse_double(const std::string& s, const std::string& what)
-{
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if(s.empty() || errno != 0 || end == s.c_str() || *end != '\0' || !std::isfinite(v))
-    throw Usage_error(what + ": '" + s + "' is not a finite number");
-  return v;
-}
-
-// Reads the file as a polygon soup so that vertex i and face j are the i-th
-// point and the j-th polygon of the file.
-void read_mesh(const std::string& path, Mesh& mesh, std::vector<std::vector<std::size_t> >& polygons)
-{
-  std::ifstream probe(path);
-  if(!probe) throw Input_error("cannot open '" + path + "'");
-  probe.close();
-  std::vector<K::Point_3> points;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons))
-    throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
-  if(polygons.empty()) throw Input_error("'" + path + "' has no face");
-  for(const K::Point_3& p : points)
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Input_error("'" + path + "' has a vertex with a NaN or infinite coordinate");
-  for(std::size_t j = 0; j < polygons.size(); ++j) {
-    if(polygons[j].size() != 3)
-      throw Input_error("face " + std::to_string(j) + " of '" + path + "' has " +
-                        std::to_string(polygons[j].size()) +
-                        " vertices: only triangle meshes are supported (triangulate first)");
-    for(std::size_t i : polygons[j])
-      if(i >= points.size()) throw Input_error("face " + std::to_string(j) + " refers to a missing vertex");
-  }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Input_error("'" + path + "' is not an oriented 2-manifold triangle mesh "
-                      "(non-manifold edges or vertices, or inconsistent orientation)");
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if(num_vertices(mesh) != points.size() || num_faces(mesh) != polygons.size())
-    throw Input_error("'" + path + "': the mesh could not be built in file order");
-}
 
 std::vector<Geodesics::Face_location> read_sources_file(const std::string& path, const Mesh& mesh,
                                                          const std::vector<std::vector<std::size_t> >& polygons,
@@ -210,7 +161,7 @@ int main(int argc, char** argv)
 
     Mesh mesh;
     std::vector<std::vector<std::size_t> > polygons;
-    read_mesh(input, mesh, polygons);
+    smgd_cli::read_triangle_mesh_in_file_order(input, mesh, polygons);
 
     std::vector<Mesh::Vertex_index> vertex_sources;
     std::vector<Geodesics::Face_location> face_sources;
@@ -260,26 +211,18 @@ int main(int argc, char** argv)
       if(std::isfinite(d)) { ++reached; farthest = std::max(farthest, d); }
     }
 
-    if(!output.empty()) {
-      // write to a temporary file, then rename: no half-written output
-      const std::string tmp = output + ".tmp" + std::to_string(::getpid());
-      {
+    if(!output.empty())
+      smgd_cli::write_atomically(output, [&](const std::string& tmp) {
         FILE* f = std::fopen(tmp.c_str(), "w");
-        if(!f) throw Input_error("cannot write '" + output + "'");
+        if(!f) return false;
         bool ok = true;
         for(auto v : vertices(mesh)) {
           const double d = geodesics.distance(v);
           if(std::isfinite(d)) ok = std::fprintf(f, "%.17g %zu\n", d, geodesics.nearest_source(v)) > 0 && ok;
           else ok = std::fprintf(f, "inf -1\n") > 0 && ok;
         }
-        ok = (std::fclose(f) == 0) && ok;
-        if(!ok) { std::remove(tmp.c_str()); throw Input_error("writing '" + output + "' failed"); }
-      }
-      if(std::rename(tmp.c_str(), output.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw Input_error("cannot write '" + output + "'");
-      }
-    }
+        return (std::fclose(f) == 0) && ok;
+      });
 
     const auto& st = geodesics.statistics();
     std::cout << "vertices=" << num_vertices(mesh) << " faces=" << num_faces(mesh)

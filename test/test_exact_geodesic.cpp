@@ -12,6 +12,7 @@
 // differ by rounding only (observed: <= 1e-12 relative).
 
 #include <smgd_support/data.h>
+#include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 
@@ -263,32 +264,9 @@ INSTANTIATE_TEST_SUITE_P(real_meshes, Against_SMSP, ::testing::ValuesIn(oracle_c
 
 // ------------------------------------------------------------------ oracle-free
 
-// A flat, convex, irregularly triangulated square: geodesics are straight.
-Mesh flat_jittered_grid(int n, unsigned seed)
-{
-  Mesh m;
-  CGAL::Random rnd(seed);
-  std::vector<vertex_descriptor> v((n + 1) * (n + 1));
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i) {
-      double x = i, y = j;
-      if(i > 0 && i < n) x += rnd.get_double(-0.3, 0.3);
-      if(j > 0 && j < n) y += rnd.get_double(-0.3, 0.3);
-      v[j * (n + 1) + i] = m.add_vertex(Point(x, y, 0));
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      vertex_descriptor a = v[j * (n + 1) + i], b = v[j * (n + 1) + i + 1],
-                        c = v[(j + 1) * (n + 1) + i + 1], d = v[(j + 1) * (n + 1) + i];
-      if(rnd.get_bool()) { m.add_face(a, b, c); m.add_face(a, c, d); }
-      else { m.add_face(a, b, d); m.add_face(b, c, d); }
-    }
-  return m;
-}
-
 TEST(Exact_geodesics, flat_domain_gives_euclidean_distances)
 {
-  const Mesh m = flat_jittered_grid(30, 3);
+  const Mesh m = smgd_support::flat_jittered_grid<Point>(30, 3);
   const double diag = bbox_diagonal(m);
   Geodesics g(m);
   const vertex_descriptor s(137);

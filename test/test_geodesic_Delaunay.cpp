@@ -8,6 +8,7 @@
 // relabelling, the defect report, sampling, and the generic interfaces.
 
 #include <smgd_support/data.h>
+#include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
@@ -216,23 +217,7 @@ TEST(Geodesic_Voronoi, labels_agree_with_SMSP)
 TEST(Geodesic_Delaunay, flat_square_equals_the_2D_Delaunay_triangulation)
 {
   const int n = 90;   // n x n jittered grid cells on [0, n]^2
-  Mesh m;
-  CGAL::Random rnd(3);
-  std::vector<vertex_descriptor> v((n + 1) * (n + 1));
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i) {
-      double x = i, y = j;
-      if(i > 0 && i < n) x += rnd.get_double(-0.3, 0.3);
-      if(j > 0 && j < n) y += rnd.get_double(-0.3, 0.3);
-      v[j * (n + 1) + i] = m.add_vertex(Point(x, y, 0));
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      vertex_descriptor a = v[j * (n + 1) + i], b = v[j * (n + 1) + i + 1], c = v[(j + 1) * (n + 1) + i + 1],
-                        d = v[(j + 1) * (n + 1) + i];
-      if(rnd.get_bool()) { m.add_face(a, b, c); m.add_face(a, c, d); }
-      else { m.add_face(a, b, d); m.add_face(b, c, d); }
-    }
+  const Mesh m = smgd_support::flat_jittered_grid<Point>(n, 3);
   const std::vector<vertex_descriptor> s = random_samples(m, 60, 17);
   DT dt(m);
   dt.set_samples(s);
