@@ -5,33 +5,8 @@
 # bad input (non-zero exit, one clear line on stderr, no output file written).
 #   cmake -DPROGRAM=... -DDATA=<build>/data/meshes -DWORK=<dir> -P geodesic_delaunay_cli.cmake
 
-file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}")
-
-function(fail msg)
-  message(SEND_ERROR "FAIL: ${msg}")
-endfunction()
-
-# run(<name> <expect: ok|error> <stderr regex or ""> args...)
-macro(run name expect regex)
-  execute_process(COMMAND "${PROGRAM}" ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if("${expect}" STREQUAL "ok")
-    if(NOT rc EQUAL 0)
-      fail("${name}: exit ${rc}, stderr: ${err}")
-    endif()
-  else()
-    if(rc EQUAL 0)
-      fail("${name}: accepted, stdout: ${out}")
-    endif()
-    if(NOT err MATCHES "^geodesic_delaunay: [^\n]+\n")
-      fail("${name}: stderr is not one 'geodesic_delaunay: ...' line: '${err}'")
-    endif()
-    if(NOT "${regex}" STREQUAL "" AND NOT err MATCHES "${regex}")
-      fail("${name}: stderr '${err}' does not match '${regex}'")
-    endif()
-  endif()
-endmacro()
+set(PROGRAM_NAME geodesic_delaunay)
+include("${CMAKE_CURRENT_LIST_DIR}/cli_test_support.cmake")
 
 set(elephant "${DATA}/elephant.off")
 
