@@ -141,6 +141,8 @@ Measurement measure(Run&& run, std::size_t repeats)
 /// "12.3 ms", "4.56 s"
 inline std::string format_seconds(double s)
 {
+  if(s < 0)
+    return "n/a";  // not measured
   std::ostringstream out;
   out << std::fixed;
   if(s < 1e-3)
