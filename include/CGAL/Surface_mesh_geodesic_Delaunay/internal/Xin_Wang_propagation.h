@@ -718,8 +718,6 @@ private:
       else release(id);
     }
     m_batch.resize(n);
-    if(n > 1 && m_pairwise) trim_batch_pairwise(h);
-    n = m_batch.size();
 
     const double L = m_mesh.length(h);
     const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
@@ -763,60 +761,6 @@ private:
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
-  }
-
-  // W1 is longer than W2 at every point of [a,b] (a subset of both intervals)?
-  // f(x) = |x s1| - |x s2| has one critical point on the edge line, where the
-  // line through s1 and s2 meets it (both images lie on the same side), so f is
-  // unimodal and its minimum over [a,b] is at a, b or that point.
-  static bool longer_on(const Window& w1, const Window& w2, double a, double b)
-  {
-    auto longer_at = [&](double x) {
-      return longer(w1.sigma + hyp(x - w1.sx, w1.sy), w2.sigma + hyp(x - w2.sx, w2.sy));
-    };
-    if(!longer_at(a) || !longer_at(b)) return false;
-    if(w1.sy != w2.sy) {
-      const double x = (w2.sx * w1.sy - w1.sx * w2.sy) / (w1.sy - w2.sy);
-      if(x > a && x < b && !longer_at(x)) return false;
-    }
-    return true;
-  }
-
-  // Windows of one batch against each other: where another window of the same
-  // halfedge is shorter over the whole overlap, the overlap is cut from the
-  // window if it is a prefix or a suffix of its interval (or all of it).  The
-  // cut points are reached by a strictly shorter actual path, so no shortest
-  // path crosses them through the cut window.
-  void trim_batch_pairwise(Index h)
-  {
-    const double tol = 1e-12 * m_mesh.length(h);
-    std::sort(m_batch.begin(), m_batch.end(),
-              [&](Index a, Index b) { return m_windows[a].b0 < m_windows[b].b0; });
-    const std::size_t n = m_batch.size();
-    for(std::size_t i = 0; i < n; ++i) {
-      Window& wi = m_windows[m_batch[i]];
-      const std::size_t jend = m_pairwise == 1 ? std::min(n, i + 2) : n;
-      for(std::size_t j = i + 1; j < jend && wi.b1 - wi.b0 > tol; ++j) {
-        Window& wj = m_windows[m_batch[j]];
-        if(!(wj.b1 - wj.b0 > tol)) continue;
-        const double a = std::max(wi.b0, wj.b0), b = std::min(wi.b1, wj.b1);
-        if(!(b - a > tol)) { if(wj.b0 >= wi.b1) break; continue; }
-        if(longer_on(wi, wj, a, b)) {
-          if(a <= wi.b0) wi.b0 = b;        // prefix (or all) of wi
-          else if(b >= wi.b1) wi.b1 = a;   // suffix
-        } else if(longer_on(wj, wi, a, b)) {
-          if(a <= wj.b0) wj.b0 = b;
-          else if(b >= wj.b1) wj.b1 = a;
-        }
-      }
-    }
-    std::size_t k = 0;
-    for(Index id : m_batch) {
-      const Window& w = m_windows[id];
-      if(w.b1 - w.b0 > tol) m_batch[k++] = id;
-      else release(id);
-    }
-    m_batch.resize(k);
   }
 
   // Child of `w` over the face edge `e` (prev(h): apex -> source(h), or next(h):
@@ -1077,12 +1021,10 @@ private:
   std::vector<double> m_batch_xs;
   Algorithm m_algorithm = BUCKETED;
   // Tuning, measured on bunny00 / refined_elephant / armadillo with 1, 100 and
-  // 2000 sources (CPU time): trimming the windows of a batch against each other
-  // (1: neighbours after sorting, 2: all overlapping pairs) removes up to 25%
-  // of the windows but costs more than it saves, so it is off; at creation
-  // only the edge-end filter runs (1; 0: none, 2: all vertex filters), which
-  // keeps the queue small with many sources.
-  int m_pairwise = 0;
+  // 2000 sources (CPU time): at creation only the edge-end filter runs (1; 0:
+  // none, 2: all vertex filters), which keeps the queue small with many
+  // sources.  (Trimming the windows of a batch against each other removed up
+  // to 25% of the windows but cost more than it saved; it was taken out.)
   int m_offer_filter = 1;
 
   std::vector<Window> m_windows;
