@@ -20,10 +20,9 @@
 //                     neighbouring cells get different colours
 //   --delaunay        the dual mesh, in any format CGAL writes (by extension)
 //   --delaunay-edges  one exact geodesic polyline a line, "x y z" triples
-//   --voronoi-edges   the Voronoi boundary, one polyline a line: its crossings
-//                     of mesh edges (located to 1e-12 by point queries), joined
-//                     inside each face by straight segments (not the exact
-//                     hyperbolic arcs)
+//   --voronoi-edges   the Voronoi boundary, one polyline a line and a face:
+//                     points on the exact geodesic bisectors (where the exact
+//                     nearest sample changes), see DT::voronoi_edges()
 // Summary on stdout as key=value pairs.  Errors: one line on stderr, exit 2
 // for a usage error, 1 for bad input; no output file is written then.
 
@@ -170,55 +169,15 @@ bool write_voronoi_ply(const std::string& path, const Mesh& mesh, DT& dt)
   return (std::fclose(f) == 0) && ok;
 }
 
-// The Voronoi boundary: on each mesh edge whose ends have different labels, the point where the
-// nearest sample changes, by bisection with point queries of the multi-source propagation; in
-// each face, straight segments between these points (to their centroid in three-label faces).
-std::vector<std::vector<K::Point_3> > voronoi_edges(const Mesh& mesh, DT& dt)
+// the exact Voronoi edges, one piece a face, as 3D polylines
+std::vector<std::vector<K::Point_3> > voronoi_edges(DT& dt)
 {
-  DT::Geodesic_distances& g = dt.geodesic_distances();
-  g.clear_sources();
-  g.add_sources(dt.samples());
-  typedef DT::Geodesic_distances::Face_location Loc;
-  auto crossing = [&](Mesh::Halfedge_index h) {
-    // h in a face: position 0 = source(h), 1 = target(h)
-    const auto f = face(h, mesh);
-    const auto h0 = halfedge(f, mesh);
-    int i = 0;
-    for(auto k = h0; k != h; k = next(k, mesh)) ++i;
-    const std::size_t la = dt.label(source(h, mesh));
-    double lo = 0, hi = 1;
-    for(int it = 0; it < 42; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      Loc loc(f, {{0., 0., 0.}});
-      loc.second[i] = 1 - mid;
-      loc.second[(i + 1) % 3] = mid;
-      if(g.distance_and_nearest_source(loc).second == la) lo = mid; else hi = mid;
-    }
-    Loc loc(f, {{0., 0., 0.}});
-    const double t = 0.5 * (lo + hi);
-    loc.second[i] = 1 - t;
-    loc.second[(i + 1) % 3] = t;
-    return g.point(loc);
-  };
-  std::map<Mesh::Edge_index, K::Point_3> cross;
-  for(auto e : edges(mesh)) {
-    auto h = halfedge(e, mesh);
-    if(dt.label(source(h, mesh)) == dt.label(target(h, mesh))) continue;
-    if(is_border(h, mesh)) h = opposite(h, mesh);
-    cross[e] = crossing(h);
-  }
+  std::vector<DT::Voronoi_edge_piece> pieces;
+  dt.voronoi_edges(std::back_inserter(pieces));
   std::vector<std::vector<K::Point_3> > lines;
-  for(auto f : faces(mesh)) {
-    std::vector<K::Point_3> pts;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
-      auto it = cross.find(edge(h, mesh));
-      if(it != cross.end()) pts.push_back(it->second);
-    }
-    if(pts.size() == 2) lines.push_back(pts);
-    else if(pts.size() == 3) {
-      const K::Point_3 c = CGAL::centroid(pts[0], pts[1], pts[2]);
-      for(const K::Point_3& p : pts) lines.push_back({p, c});
-    }
+  for(const DT::Voronoi_edge_piece& pc : pieces) {
+    lines.emplace_back();
+    for(const auto& loc : pc.points) lines.back().push_back(dt.geodesic_distances().point(loc));
   }
   return lines;
 }
@@ -331,7 +290,7 @@ int main(int argc, char** argv)
       write_atomically(delaunay_edges, [&](const std::string& tmp) { return write_polylines(tmp, lines); });
     }
     if(!voronoi_edges_file.empty()) {
-      const auto lines = voronoi_edges(mesh, dt);
+      const auto lines = voronoi_edges(dt);
       write_atomically(voronoi_edges_file, [&](const std::string& tmp) { return write_polylines(tmp, lines); });
     }
     const auto t4 = std::chrono::steady_clock::now();

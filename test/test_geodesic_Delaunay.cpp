@@ -33,7 +33,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -451,6 +453,78 @@ TEST(Geodesic_Delaunay, free_function_and_Polyhedron)
   // a bad sample is refused
   DT dt(m);
   EXPECT_THROW(dt.add_sample(vertex_descriptor(Mesh::size_type(num_vertices(m) + 5))), std::invalid_argument);
+}
+
+} // namespace
+
+namespace {
+
+// Voronoi edges: every point is equidistant from its two samples (1e-9
+// relative, the tolerance of the SMSP comparison) and no sample is nearer;
+// checked with one single-source SMSP per sample, independent of our code.
+TEST(Geodesic_Delaunay, voronoi_edge_points_are_equidistant)
+{
+  for(const char* name : {"knot1", "mech-holes-shark"}) {
+    Mesh m;
+    smgd_support::read_mesh(name, m);
+    const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(m);
+    const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                  CGAL::square(bb.zmax() - bb.zmin()));
+    const std::vector<vertex_descriptor> s = random_samples(m, 25, 5);
+    DT dt(m);
+    dt.set_samples(s);
+    std::vector<DT::Voronoi_edge_piece> pieces;
+    dt.voronoi_edges(std::back_inserter(pieces));
+    ASSERT_GT(pieces.size(), 25u) << name;
+    // faces whose corners lie in 2 cells give one piece, in 3 cells three; some
+    // are left out where a point could not be located exactly (a third cell
+    // between the corners, or no small triangle around a meeting point):
+    // measured 10% on knot1, 9% on mech-holes-shark; fail beyond 15%
+    std::size_t expected = 0;
+    for(auto f : faces(m)) {
+      std::set<std::size_t> cells;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) cells.insert(dt.label(v));
+      expected += cells.size() == 2 ? 1 : (cells.size() == 3 ? 3 : 0);
+    }
+    EXPECT_GE(double(pieces.size()), 0.85 * double(expected)) << name << ": " << pieces.size() << " of " << expected;
+    std::cout << name << ": " << pieces.size() << " Voronoi edge pieces of " << expected << " possible\n";
+
+    std::vector<std::unique_ptr<SMSP> > single;
+    for(vertex_descriptor v : s) {
+      single.emplace_back(new SMSP(m));
+      // SMSP asserts on border vertices given as vertices: give a corner of a face
+      for(auto h : CGAL::halfedges_around_target(v, m)) {
+        if(is_border(h, m)) continue;
+        const auto f = face(h, m);
+        SMSP::Barycentric_coordinates w{{0, 0, 0}};
+        const auto h0 = halfedge(f, m);
+        const vertex_descriptor c[3] = {source(h0, m), target(h0, m), target(next(h0, m), m)};
+        for(int i = 0; i < 3; ++i) if(c[i] == v) w[i] = 1;
+        single.back()->add_source_point(f, w);
+        break;
+      }
+      single.back()->build_sequence_tree();
+    }
+    std::size_t checked = 0, interior = 0;
+    for(std::size_t k = 0; k < pieces.size(); k += 3) {   // a third of the pieces keeps the test short
+      const DT::Voronoi_edge_piece& pc = pieces[k];
+      ASSERT_NE(pc.first_sample, pc.second_sample);
+      for(std::size_t i = 0; i < pc.points.size(); ++i) {
+        const auto& loc = pc.points[i];
+        const SMSP::Barycentric_coordinates w{{loc.second[0], loc.second[1], loc.second[2]}};
+        const double da = single[pc.first_sample]->shortest_distance_to_source_points(loc.first, w).first;
+        const double db = single[pc.second_sample]->shortest_distance_to_source_points(loc.first, w).first;
+        EXPECT_NEAR(da, db, 1e-9 * da + 1e-12 * diag) << name << " piece " << k << " point " << i;
+        for(std::size_t o = 0; o < s.size(); ++o)
+          EXPECT_GE(single[o]->shortest_distance_to_source_points(loc.first, w).first, da - 1e-9 * da - 1e-12 * diag)
+            << name << " piece " << k << " point " << i << ": sample " << o << " is nearer";
+        ++checked;
+        if(i > 0 && i + 1 < pc.points.size()) ++interior;
+      }
+    }
+    EXPECT_GT(checked, 100u) << name;
+    EXPECT_GT(interior, checked / 4) << name << ": few points inside the faces";
+  }
 }
 
 } // namespace

@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Exact_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Delaunay_combinatorics.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Voronoi_edges.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
 
@@ -554,6 +555,54 @@ public:
   }
 
   /// @}
+
+  /// a piece of a Voronoi edge inside one face: the two samples whose cells it
+  /// separates, and points of the face from one end of the piece to the other
+  struct Voronoi_edge_piece
+  {
+    std::size_t first_sample;   ///< index of a sample whose cell the piece bounds
+    std::size_t second_sample;  ///< index of the sample on the other side
+    std::vector<typename Geodesic_distances::Face_location> points;  ///< the piece, in one face
+  };
+
+  /*!
+   * writes the Voronoi edges, face by face, to `out` (value type `Voronoi_edge_piece`).
+   * Every point lies on the exact geodesic bisector of its two samples: it is where
+   * the exact nearest sample changes along a segment of its face, found by bisection
+   * on the distance field of the windows.  A face whose corners belong to three cells
+   * gives three pieces that meet where the three cells meet.  Faces whose corners
+   * are all in one cell give nothing (a cell boundary that enters and leaves a face
+   * through the same edge is not seen).
+   */
+  template <class OutputIterator>
+  OutputIterator voronoi_edges(OutputIterator out)
+  {
+    typedef typename Geodesic_distances::Face_location Location;
+    m_geodesics.clear_sources();
+    m_geodesics.add_sources(m_samples);
+    Geodesic_distances& g = m_geodesics;
+    auto query = [&g](face_descriptor f, const std::array<double, 3>& w) {
+      return g.distance_and_nearest_source(Location(f, {{FT(w[0]), FT(w[1]), FT(w[2])}})).second;
+    };
+    const TriangleMesh& tm = m_tm;
+    auto corner_label = [&g, &tm](face_descriptor f, int i) {
+      auto h = halfedge(f, tm);
+      for(int k = 0; k < i; ++k) h = next(h, tm);
+      return g.nearest_source(source(h, tm));
+    };
+    internal::Voronoi_edge_tracer<face_descriptor, decltype(query), decltype(corner_label)> tracer{query, corner_label};
+    std::vector<typename decltype(tracer)::Piece> pieces;
+    for(face_descriptor f : faces(m_tm)) {
+      pieces.clear();
+      tracer.trace_face(f, std::back_inserter(pieces));
+      for(const auto& pc : pieces) {
+        Voronoi_edge_piece out_piece{pc.first_cell, pc.second_cell, {}};
+        for(const auto& w : pc.points) out_piece.points.push_back(Location(f, {{FT(w[0]), FT(w[1]), FT(w[2])}}));
+        *out++ = out_piece;
+      }
+    }
+    return out;
+  }
 
   /// the exact geodesic distances object (its sources change with every call of this class)
   Geodesic_distances& geodesic_distances() { return m_geodesics; }
