@@ -24,7 +24,6 @@
 #include <cstddef>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -520,7 +519,10 @@ private:
   // faces holding a face source (a point on an edge counts for both faces)
   void mark_source_faces()
   {
-    m_source_face_label.clear();
+    for(Index f : m_source_faces) m_source_face_label[f] = no_face_source;
+    m_source_faces.clear();
+    if(m_face_sources.empty()) return;
+    if(m_source_face_label.empty()) m_source_face_label.assign(m_mesh.number_of_faces(), no_face_source);
     for(const Face_source& fs : m_face_sources) {
       note_source_face(fs.face, fs.label);
       for(int i = 0; i < 3; ++i) {
@@ -533,17 +535,18 @@ private:
 
   void note_source_face(Index f, Index label)
   {
-    auto it = m_source_face_label.find(f);
-    if(it == m_source_face_label.end()) m_source_face_label.emplace(f, label);
-    else if(it->second != label) it->second = null_index;  // several sources
+    Index& l = m_source_face_label[f];
+    if(l == no_face_source) { l = label; m_source_faces.push_back(f); }
+    else if(l != label) l = several_face_sources;
   }
 
   // does face f hold a face source other than the one labelled `own` (null_index: any)?
+  // (on the path of every child window: an array lookup, nothing when there is no face source)
   bool face_holds_source(Index f, Index own) const
   {
-    if(m_source_face_label.empty()) return false;
-    auto it = m_source_face_label.find(f);
-    return it != m_source_face_label.end() && (own == null_index || it->second != own);
+    if(m_source_faces.empty()) return false;
+    const Index l = m_source_face_label[f];
+    return l != no_face_source && (own == null_index || l != own);
   }
 
   void emit_from_vertex(Index v, double d, Index label)
@@ -997,7 +1000,10 @@ private:
   const Intrinsic_mesh& m_mesh;
   std::vector<std::pair<Index, Index> > m_vertex_sources;  // (vertex, label)
   std::vector<Face_source> m_face_sources;
-  std::unordered_map<Index, Index> m_source_face_label;  // face -> label of its source (null: several)
+  // per face: the label of the face source in it, or one of these two
+  static constexpr Index no_face_source = null_index, several_face_sources = null_index - 1;
+  std::vector<Index> m_source_face_label;  // allocated at the first run with face sources
+  std::vector<Index> m_source_faces;       // faces whose entry is set
   std::vector<Index> m_targets;
   double m_max_distance = infinity;
   double m_stop_key = infinity;
