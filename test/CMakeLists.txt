@@ -40,15 +40,20 @@ else()
   message(STATUS "OpenMesh not found (Debian package libopenmesh-dev): its geodesic test is not built")
 endif()
 
-# the geodesic_distances program: results, format and bad input (examples/ is added after
-# test/: test the option, not the target)
-if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
-  add_test(NAME cli.geodesic_distances
-           COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:geodesic_distances>
-                   -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_geodesic_distances
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/geodesic_distances_cli.cmake")
-  set_tests_properties(cli.geodesic_distances PROPERTIES LABELS "cli")
-endif()
+# Command-line programs: test/cli/<program>_cli.cmake runs build/bin/<program> on real meshes
+# (results, formats, bad input).  examples/ is added after test/, so the target does not exist
+# yet here: test the option, not the target.
+function(smgd_add_cli_test program)
+  if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
+    add_test(NAME cli.${program}
+             COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:${program}>
+                     -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${program}
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/${program}_cli.cmake")
+    set_tests_properties(cli.${program} PROPERTIES LABELS "cli")
+  endif()
+endfunction()
+
+smgd_add_cli_test(geodesic_distances)
 
 # --- add further test executables here ----------------------------------------------------------
 
@@ -105,12 +110,4 @@ set_tests_properties(data.configure_without_tarball PROPERTIES LABELS "install" 
 # geodesic Voronoi diagram and Delaunay triangulation: validity, SMSP labels, 2D Delaunay, exact edges
 smgd_add_test_executable(test_geodesic_Delaunay test_geodesic_Delaunay.cpp)
 
-# the geodesic_delaunay program: results, formats and bad input (examples/ is added after
-# test/, so the target does not exist yet here: test the option, not the target)
-if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
-  add_test(NAME cli.geodesic_delaunay
-           COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:geodesic_delaunay>
-                   -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_geodesic_delaunay
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/geodesic_delaunay_cli.cmake")
-  set_tests_properties(cli.geodesic_delaunay PROPERTIES LABELS "cli")
-endif()
+smgd_add_cli_test(geodesic_delaunay)
