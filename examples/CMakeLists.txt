@@ -39,3 +39,6 @@ endif()
 
 # geodesic Voronoi diagram and Delaunay triangulation of vertex samples from the command line
 smgd_add_program(geodesic_delaunay geodesic_delaunay.cpp)
+
+# isotropic simplification by evolving the geodesic Delaunay triangulation, from the command line
+smgd_add_program(isotropic_simplification isotropic_simplification.cpp)

@@ -52,7 +52,11 @@ using namespace CGAL::internal_np;
   X(edge_length_map_t, edge_length_map)                                                          \
   X(tolerance_t, tolerance)                                                                      \
   X(number_of_threads_t, number_of_threads)                                                      \
-  X(vertex_site_map_t, vertex_site_map)
+  X(vertex_site_map_t, vertex_site_map)                                                          \
+  X(number_of_vertices_t, number_of_vertices)                                                    \
+  X(evolution_mode_t, evolution_mode)                                                            \
+  X(initial_samples_t, initial_samples)                                                          \
+  X(sampling_strategy_t, sampling_strategy)
 
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_DECLARE_TAG(TAG, NAME) enum TAG { NAME };
 CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_TAG_LIST(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_DECLARE_TAG)

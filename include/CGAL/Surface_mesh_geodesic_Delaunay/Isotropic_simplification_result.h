@@ -1,0 +1,90 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_RESULT_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_RESULT_H
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+
+/*!
+ * \ingroup PkgSurfaceMeshGeodesicDelaunaySimplification
+ *
+ * \brief how `isotropic_simplification()` moves the samples.
+ */
+enum class Evolution_mode {
+  /// the rule of Xin et al. (2011), Section III-D: every sample looks at the vertices of its
+  /// 1-ring and moves to the one whose exact geodesic distances to the sample's Delaunay
+  /// neighbours have the smallest standard deviation; all samples move at once (Jacobi)
+  PAPER,
+  /// the default: the paper's rule, then moves that also pull every edge towards the mean
+  /// Delaunay edge length and look one ring further, applied to independent sets of samples so
+  /// that the energy cannot oscillate (see the user manual for the measured gain)
+  IMPROVED,
+  /// the mode used when none is given: `IMPROVED`
+  DEFAULT = IMPROVED
+};
+
+/*!
+ * \ingroup PkgSurfaceMeshGeodesicDelaunaySimplification
+ *
+ * \brief what `isotropic_simplification()` did: convergence history, repair, validity, timings.
+ *
+ * The deviation of a sample is the standard deviation of the exact geodesic lengths of its
+ * Delaunay edges divided by their mean.
+ */
+struct Isotropic_simplification_result
+{
+  /// the number of iterations done (moves of the samples)
+  std::size_t iterations = 0;
+  /// the largest deviation of a sample; entry 0 is before the first iteration, entry `i` after
+  /// iteration `i`
+  std::vector<double> max_relative_deviation;
+  /// the mean deviation of the samples, indexed as `max_relative_deviation`
+  std::vector<double> mean_relative_deviation;
+  /// the number of samples that moved in each iteration (entry `i - 1` for iteration `i`)
+  std::vector<std::size_t> moved_samples;
+  /// the number of samples the evolution started from
+  std::size_t initial_samples = 0;
+  /// the number of samples inserted by the repair of the Delaunay triangulation
+  std::size_t samples_added_by_repair = 0;
+  /// `true` if the output is the dual of a valid geodesic Voronoi diagram (closed-ball property,
+  /// Euler characteristic and border loops of the input on every component)
+  bool valid = false;
+  /// `true` if the visitor stopped the evolution
+  bool cancelled = false;
+  /// the number of bounded exact propagations run for the candidates, and of those reused
+  std::size_t propagations = 0, reused_propagations = 0;
+  /// seconds spent choosing the initial samples
+  double seconds_sampling = 0;
+  /// seconds spent on the triangulation of the initial samples and its candidates' distances
+  double seconds_initial_triangulation = 0;
+  /// seconds of each iteration: the moves, the new labelling and Delaunay structure, and the
+  /// candidates' distances for the next moves
+  std::vector<double> seconds_per_iteration;
+  /// seconds spent in the multi-source labelling and Delaunay structure, over all iterations
+  double seconds_labelling = 0;
+  /// seconds spent computing the candidates' distances, over all iterations
+  double seconds_candidates = 0;
+  /// seconds spent repairing the final triangulation
+  double seconds_repair = 0;
+  /// seconds spent writing the output mesh
+  double seconds_extraction = 0;
+  /// seconds from the call to the return
+  double seconds_total = 0;
+};
+
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_RESULT_H

@@ -1,0 +1,351 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_SAMPLE_EVOLUTION_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_SAMPLE_EVOLUTION_H
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Xin_Wang_propagation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#include <omp.h>
+#endif
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+namespace internal {
+
+// The vertex 1-rings of the input (CSR), with, per ring entry, whether the edge is a border
+// edge.  Built from the FaceGraph by the caller, in the vertex indices of the intrinsic mesh.
+struct Vertex_rings
+{
+  std::vector<std::size_t> begin;   // size nv + 1
+  std::vector<Index> ring;
+  std::vector<char> border_edge;    // per ring entry
+  std::vector<char> border_vertex;  // per vertex
+
+  std::size_t number_of_vertices() const { return begin.empty() ? 0 : begin.size() - 1; }
+};
+
+// How a sample scores and picks its candidate positions.
+struct Evolution_rule
+{
+  int ring_depth = 1;          // candidates: vertices within this many edges of the sample
+  double length_pull = 0;      // weight of (mean - target length)^2 beside the variance
+  bool independent_moves = false;  // two Delaunay neighbours never move in the same step
+};
+
+/*
+ * One step of the evolution of the samples of a geodesic Delaunay triangulation (paper,
+ * Section III-D).  For every sample i with Delaunay neighbours N(i), each candidate position c
+ * (i's vertex and the vertices around it that no other sample holds; border samples stay on
+ * border edges, interior samples off the border) is scored with the exact geodesic distances
+ * d(c, s_j), j in N(i).  Those come from one propagation per sample j, from j's vertex, stopped
+ * as soon as every candidate of every neighbour of j is final (a target set), so a run covers
+ * about the disk of j's Delaunay edges.  A run is reused in the next step when j did not move
+ * and every vertex it must serve was settled by it.  Runs and scores are independent per
+ * sample: OpenMP over samples, one propagation engine per thread, results written per sample,
+ * hence independent of the number of threads.
+ */
+class Sample_evolution
+{
+public:
+  struct Step
+  {
+    std::vector<double> relative_deviation;  // per sample, at its current position (0: < 2 neighbours)
+    std::vector<Index> proposal;             // per sample, the best candidate (may be its vertex)
+    std::vector<double> gain;                // per sample, score(current) - score(proposal) >= 0
+    double max_relative_deviation = 0, mean_relative_deviation = 0;
+    double mean_edge_length = 0;
+    std::size_t runs = 0, reused = 0;
+  };
+
+  Sample_evolution(const Intrinsic_mesh& mesh, const Vertex_rings& rings, unsigned threads)
+    : m_mesh(mesh), m_rings(rings), m_threads(std::max(1u, threads)),
+      m_mark(rings.number_of_vertices(), 0)
+  {}
+
+  // `samples`: vertex per sample (distinct); `pairs`: the Delaunay neighbour pairs
+  Step evaluate(const std::vector<Index>& samples,
+                const std::vector<std::pair<std::size_t, std::size_t> >& pairs,
+                const Evolution_rule& rule)
+  {
+    const std::size_t m = samples.size();
+    Step step;
+    step.relative_deviation.assign(m, 0.);
+    step.proposal = samples;
+    step.gain.assign(m, 0.);
+    build_neighbours(m, pairs);
+    build_candidates(samples, rule.ring_depth);
+    build_targets(m);
+
+    // the target length for the pull: the mean of the current geodesic edge lengths, known only
+    // after the runs; the runs do not depend on it
+    run_all(samples, step);
+
+    double sum_lengths = 0;
+    std::size_t count_lengths = 0;
+    for(std::size_t i = 0; i < m; ++i)
+      for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) {
+        const std::size_t j = m_nbr[k];
+        if(j < i) continue;
+        const double d = lookup(j, samples[i]);
+        if(std::isfinite(d)) { sum_lengths += d; ++count_lengths; }
+      }
+    step.mean_edge_length = count_lengths ? sum_lengths / double(count_lengths) : 0.;
+    const double target = step.mean_edge_length;
+
+    const long long mm = static_cast<long long>(m);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 16) num_threads(m_threads)
+#endif
+    for(long long ii = 0; ii < mm; ++ii) {
+      const std::size_t i = std::size_t(ii);
+      std::vector<double> values;
+      double best = std::numeric_limits<double>::infinity(), current = best;
+      Index best_c = samples[i];
+      for(std::size_t q = m_cand_begin[i]; q < m_cand_begin[i + 1]; ++q) {
+        const Index c = m_cand[q];
+        values.clear();
+        bool complete = true;
+        for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) {
+          const double d = lookup(m_nbr[k], c);
+          if(!std::isfinite(d)) { complete = false; break; }
+          values.push_back(d);
+        }
+        if(!complete || values.size() < 2) continue;
+        double mean = 0;
+        for(double v : values) mean += v;
+        mean /= double(values.size());
+        double var = 0;
+        for(double v : values) var += (v - mean) * (v - mean);
+        var /= double(values.size());
+        const double score = var + rule.length_pull * (mean - target) * (mean - target);
+        if(c == samples[i]) {
+          current = score;
+          step.relative_deviation[i] = mean > 0 ? std::sqrt(var) / mean : 0.;
+        }
+        // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
+        if(score < best) { best = score; best_c = c; }
+      }
+      if(best_c != samples[i] && best < current * (1 - 1e-12)) {
+        step.proposal[i] = best_c;
+        step.gain[i] = current - best;
+      }
+    }
+
+    double mx = 0, sum = 0;
+    std::size_t counted = 0;
+    for(std::size_t i = 0; i < m; ++i) {
+      if(m_nbr_begin[i + 1] - m_nbr_begin[i] < 2) continue;
+      mx = std::max(mx, step.relative_deviation[i]);
+      sum += step.relative_deviation[i];
+      ++counted;
+    }
+    step.max_relative_deviation = mx;
+    step.mean_relative_deviation = counted ? sum / double(counted) : 0.;
+    return step;
+  }
+
+  // moves the samples to their proposals; a proposal already held (by a sample that stays, or
+  // by an earlier sample's move) is refused, so samples never merge; with independent moves a
+  // sample moves only if no Delaunay neighbour with a larger gain (ties: smaller index) moves.
+  // Returns the number of samples moved.
+  std::size_t apply(std::vector<Index>& samples, const Step& step, bool independent_moves)
+  {
+    const std::size_t m = samples.size();
+    std::vector<std::size_t> order;
+    for(std::size_t i = 0; i < m; ++i) if(step.proposal[i] != samples[i]) order.push_back(i);
+    std::vector<char> blocked(m, 0);
+    if(independent_moves) {
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return step.gain[a] > step.gain[b]; });
+      std::vector<char> moving(m, 0);
+      std::vector<std::size_t> kept;
+      for(std::size_t i : order) {
+        bool free = true;
+        for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1] && free; ++k)
+          if(moving[m_nbr[k]]) free = false;
+        if(free) { moving[i] = 1; kept.push_back(i); }
+      }
+      std::sort(kept.begin(), kept.end());
+      order.swap(kept);
+    }
+    for(Index v : samples) m_mark[v] = 1;
+    std::size_t moved = 0;
+    for(std::size_t i : order) {
+      const Index to = step.proposal[i];
+      if(m_mark[to]) continue;
+      m_mark[to] = 1;   // the old vertex stays marked: nobody moves onto it in this step
+      samples[i] = to;
+      ++moved;
+    }
+    for(std::size_t i = 0; i < m; ++i) m_mark[samples[i]] = 0;
+    std::fill(m_mark.begin(), m_mark.end(), 0);
+    return moved;
+  }
+
+private:
+  struct Cached_run
+  {
+    Index source = null_index;
+    std::vector<std::pair<Index, double> > settled;   // sorted by vertex
+  };
+
+  void build_neighbours(std::size_t m, const std::vector<std::pair<std::size_t, std::size_t> >& pairs)
+  {
+    m_nbr_begin.assign(m + 1, 0);
+    for(const auto& p : pairs) { ++m_nbr_begin[p.first + 1]; ++m_nbr_begin[p.second + 1]; }
+    for(std::size_t i = 0; i < m; ++i) m_nbr_begin[i + 1] += m_nbr_begin[i];
+    m_nbr.assign(m_nbr_begin.back(), 0);
+    std::vector<std::size_t> fill(m_nbr_begin.begin(), m_nbr_begin.end() - 1);
+    for(const auto& p : pairs) { m_nbr[fill[p.first]++] = p.second; m_nbr[fill[p.second]++] = p.first; }
+    for(std::size_t i = 0; i < m; ++i) std::sort(m_nbr.begin() + m_nbr_begin[i], m_nbr.begin() + m_nbr_begin[i + 1]);
+  }
+
+  // may a sample at `from` move along the ring entry k (to ring[k])?
+  bool allowed_step(Index from, std::size_t k) const
+  {
+    const Index to = m_rings.ring[k];
+    if(m_rings.border_vertex[from]) return m_rings.border_edge[k] != 0;  // along its border loop
+    return !m_rings.border_vertex[to];
+  }
+
+  void build_candidates(const std::vector<Index>& samples, int depth)
+  {
+    const std::size_t m = samples.size();
+    for(Index v : samples) m_mark[v] = 2;   // held by a sample
+    m_cand_begin.assign(m + 1, 0);
+    m_cand.clear();
+    std::vector<Index> frontier, next, seen;
+    for(std::size_t i = 0; i < m; ++i) {
+      const Index s = samples[i];
+      m_cand.push_back(s);   // the current position first (ties keep it)
+      frontier.assign(1, s);
+      seen.clear();
+      for(int d = 0; d < depth; ++d) {
+        next.clear();
+        for(Index v : frontier)
+          for(std::size_t k = m_rings.begin[v]; k < m_rings.begin[v + 1]; ++k) {
+            const Index w = m_rings.ring[k];
+            if(m_mark[w] != 0 || !allowed_step(v, k)) continue;
+            m_mark[w] = 1;
+            seen.push_back(w);
+            next.push_back(w);
+          }
+        frontier.swap(next);
+      }
+      std::sort(seen.begin(), seen.end());
+      for(Index w : seen) { m_cand.push_back(w); m_mark[w] = 0; }
+      m_cand_begin[i + 1] = m_cand.size();
+    }
+    for(Index v : samples) m_mark[v] = 0;
+  }
+
+  // targets of the run from sample j: the candidates of its neighbours
+  void build_targets(std::size_t m)
+  {
+    m_targets.assign(m, std::vector<Index>());
+    for(std::size_t j = 0; j < m; ++j) {
+      std::vector<Index>& t = m_targets[j];
+      for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1]; ++k) {
+        const std::size_t i = m_nbr[k];
+        t.insert(t.end(), m_cand.begin() + m_cand_begin[i], m_cand.begin() + m_cand_begin[i + 1]);
+      }
+      std::sort(t.begin(), t.end());
+      t.erase(std::unique(t.begin(), t.end()), t.end());
+    }
+  }
+
+  bool serves(const Cached_run& run, Index source, const std::vector<Index>& targets) const
+  {
+    if(run.source != source) return false;
+    auto it = run.settled.begin();
+    for(Index t : targets) {   // both sorted
+      while(it != run.settled.end() && it->first < t) ++it;
+      if(it == run.settled.end() || it->first != t) return false;
+    }
+    return true;
+  }
+
+  void run_all(const std::vector<Index>& samples, Step& step)
+  {
+    const std::size_t m = samples.size();
+    if(m_cache.size() != m) m_cache.assign(m, Cached_run());
+    while(m_engines.size() < m_threads) m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
+    std::vector<char> ran(m, 0);
+    const long long mm = static_cast<long long>(m);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 4) num_threads(m_threads)
+#endif
+    for(long long jj = 0; jj < mm; ++jj) {
+      const std::size_t j = std::size_t(jj);
+      if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) continue;
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+      Xin_Wang_propagation& engine = *m_engines[std::size_t(omp_get_thread_num())];
+#else
+      Xin_Wang_propagation& engine = *m_engines[0];
+#endif
+      engine.clear();
+      engine.add_vertex_source(samples[j], 0);
+      engine.set_target_vertices(m_targets[j]);
+      engine.propagate();
+      Cached_run& run = m_cache[j];
+      run.source = samples[j];
+      run.settled.clear();
+      for(Index v : engine.touched_vertices()) {
+        const double d = engine.distance(v);
+        if(std::isfinite(d)) run.settled.emplace_back(v, d);
+      }
+      std::sort(run.settled.begin(), run.settled.end());
+      run.settled.erase(std::unique(run.settled.begin(), run.settled.end()), run.settled.end());
+      ran[j] = 1;
+    }
+    for(std::size_t j = 0; j < m; ++j) {
+      if(ran[j]) ++step.runs;
+      else if(!m_targets[j].empty()) ++step.reused;
+    }
+  }
+
+  // exact distance from sample j's vertex to v (+infinity if j's run did not settle v)
+  double lookup(std::size_t j, Index v) const
+  {
+    const auto& s = m_cache[j].settled;
+    auto it = std::lower_bound(s.begin(), s.end(), std::make_pair(v, -std::numeric_limits<double>::infinity()));
+    if(it == s.end() || it->first != v) return std::numeric_limits<double>::infinity();
+    return it->second;
+  }
+
+  const Intrinsic_mesh& m_mesh;
+  const Vertex_rings& m_rings;
+  unsigned m_threads;
+  std::vector<char> m_mark;
+  std::vector<std::size_t> m_nbr_begin, m_nbr;
+  std::vector<std::size_t> m_cand_begin;
+  std::vector<Index> m_cand;
+  std::vector<std::vector<Index> > m_targets;
+  std::vector<Cached_run> m_cache;
+  std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_SAMPLE_EVOLUTION_H

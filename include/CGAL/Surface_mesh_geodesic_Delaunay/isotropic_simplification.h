@@ -1,0 +1,422 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_H
+
+#include <CGAL/disable_warnings.h>
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Isotropic_simplification_result.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Sample_evolution.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#include <omp.h>
+#endif
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+
+/*!
+ * \ingroup PkgSurfaceMeshGeodesicDelaunaySimplification
+ * \brief how `isotropic_simplification()` chooses its initial samples when none are given.
+ */
+enum class Sampling_strategy {
+  /// vertices drawn at random with probabilities proportional to their areas (seeded), after a
+  /// few vertices evenly spaced along every border loop
+  RANDOM,
+  /// geodesic farthest-point sampling, after the same border vertices (slower, more even start)
+  FARTHEST_POINT
+};
+
+/*!
+ * \ingroup PkgSurfaceMeshGeodesicDelaunaySimplification
+ * \brief the visitor `isotropic_simplification()` uses when none is given: does nothing.
+ *
+ * A visitor is any class with the member function below; `isotropic_simplification()` calls it
+ * after the initial triangulation (with `result.iterations == 0`) and after every iteration.
+ */
+struct Default_isotropic_simplification_visitor
+{
+  /// \return `false` to stop the evolution (the current samples are then output)
+  bool iteration_done(const Isotropic_simplification_result& /*result_so_far*/) { return true; }
+};
+
+namespace internal {
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// 1-rings of the mesh in the order of the vertex index map, with border edge flags
+template <class TriangleMesh, class VertexIndexMap>
+Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t nv)
+{
+  Vertex_rings r;
+  r.begin.assign(nv + 1, 0);
+  r.border_vertex.assign(nv, 0);
+  std::vector<std::vector<std::pair<Index, char> > > rings(nv);
+  for(auto v : vertices(tm)) {
+    const std::size_t i = std::size_t(get(vim, v));
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
+    for(auto h : CGAL::halfedges_around_target(v, tm)) {
+      const bool border = CGAL::is_border_edge(h, tm);
+      if(border) r.border_vertex[i] = 1;
+      rings[i].emplace_back(Index(get(vim, source(h, tm))), char(border));
+    }
+  }
+  for(std::size_t i = 0; i < nv; ++i) {
+    std::sort(rings[i].begin(), rings[i].end());
+    r.begin[i + 1] = r.begin[i] + rings[i].size();
+    for(const auto& e : rings[i]) { r.ring.push_back(e.first); r.border_edge.push_back(e.second); }
+  }
+  return r;
+}
+
+// the border loops as vertex index sequences, with their lengths
+template <class TriangleMesh, class VertexIndexMap, class Vpm, class GT>
+std::vector<std::vector<std::size_t> > border_loops(const TriangleMesh& tm, const VertexIndexMap& vim,
+                                                    const Vpm& vpm, const GT& gt, std::vector<double>& lengths)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  std::vector<std::vector<std::size_t> > loops;
+  lengths.clear();
+  std::vector<char> seen(num_halfedges(tm), 0);
+  auto him = CGAL::get_initialized_halfedge_index_map(tm);
+  auto sq = gt.compute_squared_distance_3_object();
+  for(halfedge_descriptor h0 : halfedges(tm)) {
+    if(!is_border(h0, tm) || seen[std::size_t(get(him, h0))]) continue;
+    std::vector<std::size_t> loop;
+    double len = 0;
+    halfedge_descriptor h = h0;
+    std::size_t guard = 0;
+    do {
+      seen[std::size_t(get(him, h))] = 1;
+      loop.push_back(std::size_t(get(vim, source(h, tm))));
+      len += std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
+      h = next(h, tm);
+    } while(h != h0 && ++guard < num_halfedges(tm));
+    loops.push_back(std::move(loop));
+    lengths.push_back(len);
+  }
+  return loops;
+}
+
+template <class Visitor>
+bool call_visitor(Visitor& v, const Isotropic_simplification_result& r) { return v.iteration_done(r); }
+template <class Visitor>
+bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplification_result& r)
+{
+  return v.get().iteration_done(r);
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgSurfaceMeshGeodesicDelaunaySimplification
+ *
+ * \brief simplifies `tm_in` into an isotropic triangle mesh `tm_out` with the requested number of
+ * vertices, by evolving the geodesic Delaunay triangulation of samples on `tm_in` (Xin et al.,
+ * 2011) and replacing its curved edges with straight segments.
+ *
+ * The samples are vertices of `tm_in`.  Each iteration labels every vertex with its nearest
+ * sample (one exact multi-source propagation), builds the Delaunay structure (neighbour pairs,
+ * dual triangles), and moves every sample to the candidate position whose exact geodesic
+ * distances to the sample's Delaunay neighbours are most equal (see `Evolution_mode`).  The
+ * evolution stops when no sample moves, when the largest deviation (standard deviation over mean
+ * of a sample's Delaunay edge lengths) is below `tolerance`, at the iteration cap, or when the
+ * visitor says so.  If the final triangulation is not valid (closed-ball property), samples are
+ * inserted until it is (reported in the result).  Samples on the border move along it, so every
+ * border loop keeps its samples.
+ *
+ * The output does not depend on the number of threads; with the same seed it is the same on
+ * every run.
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` (triangles only)
+ * \tparam PolygonMesh a model of `MutableFaceGraph`
+ *
+ * \param tm_in the input triangle mesh
+ * \param tm_out receives the simplified mesh (cleared first)
+ * \param np_in optional named parameters among the ones below
+ * \param np_out optional named parameters: `vertex_point_map` of `tm_out`, and
+ *        `vertex_to_vertex_map` (output vertex to the input vertex holding its sample)
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{number_of_vertices}
+ *     \cgalParamDescription{the number of vertices of the output (repair may add some)}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{a tenth of the input's vertices, at least 4}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations}
+ *     \cgalParamDescription{the largest number of iterations}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{`30`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{tolerance}
+ *     \cgalParamDescription{stop when the largest deviation of a sample is below this value}
+ *     \cgalParamType{`double`}
+ *     \cgalParamDefault{`0` (run until no sample moves)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{evolution_mode}
+ *     \cgalParamDescription{the rule that moves the samples}
+ *     \cgalParamType{`Evolution_mode`}
+ *     \cgalParamDefault{`Evolution_mode::DEFAULT`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{random_seed}
+ *     \cgalParamDescription{the seed of the random initial sampling}
+ *     \cgalParamType{`unsigned int`}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{initial_samples}
+ *     \cgalParamDescription{the vertices to start from, instead of a sampling (their number is
+ *       then the number of vertices)}
+ *     \cgalParamType{a range of `boost::graph_traits<TriangleMesh>::%vertex_descriptor`}
+ *     \cgalParamDefault{unused}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sampling_strategy}
+ *     \cgalParamDescription{how the initial samples are chosen when none are given}
+ *     \cgalParamType{`Sampling_strategy`}
+ *     \cgalParamDefault{`Sampling_strategy::RANDOM`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{visitor}
+ *     \cgalParamDescription{called after every iteration, may stop the evolution; it is copied,
+ *       `std::ref(v)` passes `v` itself}
+ *     \cgalParamType{a class like `Default_isotropic_simplification_visitor`}
+ *     \cgalParamDefault{`Default_isotropic_simplification_visitor()`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_threads}
+ *     \cgalParamDescription{the number of threads of the parallel parts (the result does not
+ *       depend on it)}
+ *     \cgalParamType{`unsigned int`}
+ *     \cgalParamDefault{OpenMP's default (1 without OpenMP)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{the positions of the vertices of `tm_in`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with value type `Point_3` of the traits}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm_in)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a model of `GeodesicTraits_3`}
+ *     \cgalParamType{a model of `GeodesicTraits_3`}
+ *     \cgalParamDefault{the kernel of the point type}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_index_map}
+ *     \cgalParamDescription{a map from the vertices of `tm_in` to `[0, num_vertices(tm_in))`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with value type `std::size_t`}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a map from the faces of `tm_in` to `[0, num_faces(tm_in))`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with value type `std::size_t`}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \return what was done: iterations, deviations, moves, repair, validity, times
+ *
+ * \pre `tm_in` is a triangle mesh with at least one face; the number of vertices is at least 1
+ *      and at most the number of vertices of `tm_in` (checked: `std::invalid_argument`)
+ */
+template <typename TriangleMesh, typename PolygonMesh,
+          typename CGAL_NP_TEMPLATE_PARAMETERS_1, typename CGAL_NP_TEMPLATE_PARAMETERS_2>
+Isotropic_simplification_result
+isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
+                         const CGAL_NP_CLASS_1& np_in = parameters::default_values(),
+                         const CGAL_NP_CLASS_2& np_out = parameters::default_values())
+{
+  CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_TRIANGLE_MESH(TriangleMesh);
+  CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_MUTABLE_FACE_GRAPH(PolygonMesh);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::get_parameter_reference;
+  typedef boost::graph_traits<TriangleMesh> GT_graph;
+  typedef typename GT_graph::vertex_descriptor vertex_descriptor;
+  typedef typename internal::Exact_geodesic_distances_for<TriangleMesh, CGAL_NP_CLASS_1>::Vpm Vpm;
+  typedef typename internal::Exact_geodesic_distances_for<TriangleMesh, CGAL_NP_CLASS_1>::Gt Gt;
+  typedef Geodesic_Delaunay_triangulation_3<TriangleMesh, Vpm, Gt> Triangulation;
+
+  const auto t_start = std::chrono::steady_clock::now();
+  Isotropic_simplification_result result;
+
+  if(faces(tm_in).empty())
+    throw std::invalid_argument("isotropic simplification: the input mesh has no face");
+  const std::size_t nv = num_vertices(tm_in);
+  const std::size_t default_count = (std::max)(std::size_t(4), nv / 10);
+  const std::size_t wanted = choose_parameter(get_parameter(np_in, internal_np::number_of_vertices), default_count);
+  const std::size_t max_iterations =
+    choose_parameter(get_parameter(np_in, CGAL::internal_np::number_of_iterations), std::size_t(30));
+  const double tolerance = choose_parameter(get_parameter(np_in, internal_np::tolerance), 0.);
+  const Evolution_mode mode = choose_parameter(get_parameter(np_in, internal_np::evolution_mode), Evolution_mode::DEFAULT);
+  const Sampling_strategy strategy =
+    choose_parameter(get_parameter(np_in, internal_np::sampling_strategy), Sampling_strategy::RANDOM);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+  const unsigned default_threads = unsigned((std::max)(1, omp_get_max_threads()));
+#else
+  const unsigned default_threads = 1;
+#endif
+  const unsigned threads = (std::max)(1u, unsigned(choose_parameter(get_parameter(np_in, internal_np::number_of_threads),
+                                                                     default_threads)));
+  Default_isotropic_simplification_visitor default_visitor;
+  // a copy; `std::ref(v)` passes the caller's object itself
+  auto visitor = choose_parameter(get_parameter_reference(np_in, CGAL::internal_np::visitor), default_visitor);
+  if(!(tolerance >= 0))
+    throw std::invalid_argument("isotropic simplification: the tolerance must be >= 0");
+
+  Triangulation dt(tm_in, np_in);   // checks that the mesh is made of triangles
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
+  std::vector<vertex_descriptor> vertex_of(nv);
+  for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
+  const internal::Vertex_rings rings = internal::build_vertex_rings(tm_in, vim, nv);
+
+  // ---- initial samples
+  const auto t_sampling = std::chrono::steady_clock::now();
+  std::vector<internal::Index> samples;
+  {
+    std::vector<char> chosen(nv, 0);
+    auto take = [&](std::size_t i) { if(!chosen[i]) { chosen[i] = 1; samples.push_back(internal::Index(i)); } };
+    if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::initial_samples_t>::value) {
+      for(vertex_descriptor v : get_parameter_reference(np_in, internal_np::initial_samples)) {
+        const std::size_t i = std::size_t(get(vim, v));
+        if(i >= nv || vertex_of[i] != v)
+          throw std::invalid_argument("isotropic simplification: an initial sample is not a vertex of the mesh");
+        take(i);
+      }
+      if(samples.empty()) throw std::invalid_argument("isotropic simplification: the set of initial samples is empty");
+    } else {
+      if(wanted < 1 || wanted > nv)
+        throw std::invalid_argument("isotropic simplification: the number of vertices must be in [1, " +
+                                    std::to_string(nv) + "], got " + std::to_string(wanted));
+      // border loops first: vertices about one output edge apart, at least three a loop
+      const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
+                                       get_const_property_map(CGAL::vertex_point, tm_in));
+      const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
+      double area = 0;
+      for(auto f : faces(tm_in)) {
+        const auto h = halfedge(f, tm_in);
+        area += std::sqrt(CGAL::to_double(gt.compute_squared_area_3_object()(
+          get(vpm, source(h, tm_in)), get(vpm, target(h, tm_in)), get(vpm, target(next(h, tm_in), tm_in)))));
+      }
+      const double spacing = std::sqrt(2 * area / (std::sqrt(3.) * double(wanted)));
+      std::vector<double> loop_lengths;
+      const auto loops = internal::border_loops(tm_in, vim, vpm, gt, loop_lengths);
+      for(std::size_t l = 0; l < loops.size() && samples.size() < wanted; ++l) {
+        const std::size_t n = loops[l].size();
+        std::size_t k = std::size_t(std::lround(loop_lengths[l] / (spacing > 0 ? spacing : 1)));
+        k = (std::min)(n, (std::max)(k, std::size_t(3)));
+        for(std::size_t q = 0; q < k && samples.size() < wanted; ++q) take(loops[l][(q * n) / k]);
+      }
+      if(strategy == Sampling_strategy::FARTHEST_POINT) {
+        std::vector<vertex_descriptor> initial;
+        for(internal::Index i : samples) initial.push_back(vertex_of[i]);
+        std::vector<vertex_descriptor> added;
+        farthest_point_vertex_samples(tm_in, initial, wanted, std::back_inserter(added), np_in);
+        for(vertex_descriptor v : added) take(std::size_t(get(vim, v)));
+      } else {
+        CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
+        const std::size_t draws = (std::min)(nv, wanted + std::size_t(std::count(rings.border_vertex.begin(),
+                                                                                 rings.border_vertex.end(), 1)));
+        for(vertex_descriptor v : internal::gd_random_vertices(tm_in, draws, np_in, rnd)) {
+          if(samples.size() == wanted) break;
+          const std::size_t i = std::size_t(get(vim, v));
+          if(!rings.border_vertex[i]) take(i);
+        }
+      }
+    }
+  }
+  result.initial_samples = samples.size();
+  result.seconds_sampling = internal::seconds_since(t_sampling);
+
+  // ---- evolution
+  internal::Evolution_rule rule;
+  if(mode == Evolution_mode::IMPROVED) {
+    rule.ring_depth = 1;
+    rule.length_pull = 0;
+    rule.independent_moves = false;
+  }
+  internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, threads);
+  std::vector<vertex_descriptor> sample_vertices;
+  auto relabel = [&]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    sample_vertices.clear();
+    for(internal::Index i : samples) sample_vertices.push_back(vertex_of[i]);
+    dt.set_samples(sample_vertices);
+    dt.edges();   // builds the Delaunay structure now, so that the time is counted here
+    result.seconds_labelling += internal::seconds_since(t0);
+  };
+
+  auto evaluate = [&]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    internal::Sample_evolution::Step step = evolution.evaluate(samples, dt.edges(), rule);
+    result.seconds_candidates += internal::seconds_since(t0);
+    result.propagations += step.runs;
+    result.reused_propagations += step.reused;
+    result.max_relative_deviation.push_back(step.max_relative_deviation);
+    result.mean_relative_deviation.push_back(step.mean_relative_deviation);
+    return step;
+  };
+
+  const auto t_initial = std::chrono::steady_clock::now();
+  relabel();
+  internal::Sample_evolution::Step step = evaluate();
+  result.seconds_initial_triangulation = internal::seconds_since(t_initial);
+  bool go_on = internal::call_visitor(visitor, result);
+  while(go_on && result.iterations < max_iterations && !(step.max_relative_deviation < tolerance)) {
+    const auto t_iteration = std::chrono::steady_clock::now();
+    const std::size_t moved = evolution.apply(samples, step, rule.independent_moves);
+    if(moved == 0) break;
+    relabel();
+    step = evaluate();
+    ++result.iterations;
+    result.moved_samples.push_back(moved);
+    result.seconds_per_iteration.push_back(internal::seconds_since(t_iteration));
+    go_on = internal::call_visitor(visitor, result);
+  }
+  result.cancelled = !go_on;
+
+  // ---- repair and output
+  const auto t_repair = std::chrono::steady_clock::now();
+  if(!dt.is_valid()) result.samples_added_by_repair = dt.repair();
+  result.valid = dt.is_valid();
+  result.seconds_repair = internal::seconds_since(t_repair);
+
+  const auto t_extract = std::chrono::steady_clock::now();
+  dt.extract(tm_out, np_out);
+  result.seconds_extraction = internal::seconds_since(t_extract);
+  result.seconds_total = internal::seconds_since(t_start);
+  return result;
+}
+
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#include <CGAL/enable_warnings.h>
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_ISOTROPIC_SIMPLIFICATION_H
