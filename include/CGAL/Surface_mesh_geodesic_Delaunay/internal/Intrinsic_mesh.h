@@ -74,6 +74,16 @@ public:
       m_he[h].length = length[h];
       m_he[h].opposite = opposite[h];
     }
+    // one length per edge (the propagation reads a child's edge length from
+    // the face it leaves, not from the halfedge across): the halfedge with the
+    // smaller index gives it
+    for(std::size_t h = 0; h < 3 * nf; ++h) {
+      const Index o = m_he[h].opposite;
+      if(o == null_index) continue;
+      if(o >= 3 * nf || opposite[o] != Index(h))
+        throw std::invalid_argument("Intrinsic_mesh::build: inconsistent opposite halfedges");
+      if(o < h) m_he[h].length = m_he[o].length;
+    }
 
     compute_face_frames();
     compute_vertex_data();

@@ -453,8 +453,12 @@ private:
   bool survives_edge_ends(const Window& w) const
   {
     const Index h = w.halfedge;
-    const double L = m_mesh.length(h);
-    const double D1 = m_dist[m_mesh.source(h)], D2 = m_dist[m_mesh.target(h)];
+    return survives_edge_ends(w, m_mesh.length(h), m_dist[m_mesh.source(h)], m_dist[m_mesh.target(h)]);
+  }
+
+  // the same with the edge's length and the bounds at its ends given
+  static bool survives_edge_ends(const Window& w, double L, double D1, double D2)
+  {
     if(D1 < infinity && longer(w.sigma + hyp(w.b1 - w.sx, w.sy), D1 + w.b1)) return false;
     if(D2 < infinity && longer(w.sigma + hyp(w.b0 - w.sx, w.sy), D2 + (L - w.b0))) return false;
     return true;
@@ -499,7 +503,7 @@ private:
   }
 
   // all vertex filters; false if the window is useless
-  bool prune_by_vertices(Window& w) const
+  bool prune_by_vertices(const Window& w) const
   {
     return survives_edge_ends(w) && !dominated_by_apex(w) && !dominated_by_behind(w);
   }
@@ -639,10 +643,17 @@ private:
 
   // ------------------------------------------------------------ propagation
 
-  void offer(Window w)
+  void offer(const Window& w)
   {
     const Index h = w.halfedge;
-    const double L = m_mesh.length(h);
+    offer(w, m_mesh.length(h), m_mesh.source(h), m_mesh.target(h));
+  }
+
+  // `L`, `v1`, `v2`: length, source and target of the window's halfedge (known
+  // to the caller from the face the window leaves: no look-up across the edge)
+  void offer(const Window& w, double L, Index v1, Index v2)
+  {
+    const Index h = w.halfedge;
     if(!(w.b1 - w.b0 > 1e-12 * L) || !(w.sy <= 0)) return;
     if(m_algorithm == ICH) {
       if(!prune_by_vertices(w)) return;
@@ -652,7 +663,7 @@ private:
     }
     // EDGE_BATCHED: the vertex filters run when the batch is propagated (and,
     // cheaply, here)
-    if(m_offer_filter == 1 && !survives_edge_ends(w)) return;
+    if(m_offer_filter == 1 && !survives_edge_ends(w, L, m_dist[v1], m_dist[v2])) return;
     if(m_offer_filter == 2 && !prune_by_vertices(w)) return;
     const double key = window_key(w);
     if(key > m_max_distance) return;
@@ -773,7 +784,7 @@ private:
   {
     const Index g = m_mesh.opposite(e);
     if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) return;
-    const double Lg = m_mesh.length(g);
+    const double Lg = m_mesh.length(e);  // = length(g): one length per edge
     // frame of g: origin at source(g), x towards target(g)
     double ox, oy, ux, uy;
     if(is_left) { ox = 0; oy = 0; ux = cx / Lg; uy = cy / Lg; }             // g: source(h) -> apex
@@ -801,7 +812,8 @@ private:
     b1 = std::max(0., std::min(Lg, b1));
     Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index,
              w.may_hold_source || face_holds_source(Intrinsic_mesh::face(w.halfedge), null_index)};
-    offer(c);
+    // g runs from target(e) to source(e)
+    offer(c, Lg, m_mesh.target(e), m_mesh.source(e));
   }
 
   // ------------------------------------------------------------ queries
