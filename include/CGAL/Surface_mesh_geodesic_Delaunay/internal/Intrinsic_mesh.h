@@ -118,6 +118,20 @@ public:
   const Index* outgoing_begin(Index v) const { return m_out.data() + m_out_begin[v]; }
   const Index* outgoing_end(Index v) const { return m_out.data() + m_out_begin[v + 1]; }
 
+  /// hint to the processor that halfedge `h`'s record will be read soon
+  /// (always inlined: GCC drops calls to a function that only prefetches)
+#if defined(__GNUC__) || defined(__clang__)
+  __attribute__((always_inline))
+#endif
+  inline void prefetch(Index h) const
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(m_he.data() + h);
+#else
+    (void)h;
+#endif
+  }
+
   /// a length scale of the mesh (mean edge length), for relative tolerances
   double mean_edge_length() const { return m_mean_length; }
 

@@ -347,7 +347,14 @@ private:
       std::sort(m_bucket_work.begin(), m_bucket_work.end(),
                 [](const Event& a, const Event& b) { return a.id < b.id || (a.id == b.id && a.key < b.key); });
       m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_bucket_work.size());
-      for(const Event& e : m_bucket_work) {
+      // The bucket's halfedges are spread over the mesh: fetch what the
+      // batches a few steps ahead will read (their state, first window and
+      // face; then the faces across, whose states the children update).
+      const std::size_t n = m_bucket_work.size();
+      for(std::size_t i = 0; i < n; ++i) {
+        if(i + 8 < n) prefetch_batch_early(m_bucket_work[i + 8]);
+        if(i + 4 < n) prefetch_batch_late(m_bucket_work[i + 4]);
+        const Event& e = m_bucket_work[i];
         if(e.key > m_max_distance) continue;  // left pending; released at the end
         if(e.id & vertex_bit) {
           const Index v = e.id & ~vertex_bit;
@@ -357,6 +364,34 @@ private:
         }
       }
     }
+  }
+
+  // (GCC deletes calls to a function that only prefetches, as free of side
+  // effects, unless it is inlined)
+#if defined(__GNUC__) || defined(__clang__)
+  __attribute__((always_inline))
+#endif
+  inline void prefetch_batch_early(const Event& e) const
+  {
+    if(e.id & vertex_bit) return;
+    prefetch(&m_hstate[e.id]);
+    m_mesh.prefetch(e.id);
+    if(e.hint < m_windows.size()) prefetch(&m_windows[e.hint]);
+  }
+
+#if defined(__GNUC__) || defined(__clang__)
+  __attribute__((always_inline))
+#endif
+  inline void prefetch_batch_late(const Event& e) const
+  {
+    if(e.id & vertex_bit) return;
+    const Index h = e.id;
+    const Index a = m_mesh.opposite(Intrinsic_mesh::prev(h)), b = m_mesh.opposite(Intrinsic_mesh::next(h));
+    const Index o = m_mesh.opposite(h);
+    if(a != null_index) prefetch(&m_hstate[a]);
+    if(b != null_index) prefetch(&m_hstate[b]);
+    if(o != null_index) m_mesh.prefetch(Intrinsic_mesh::prev(o));
+    prefetch(&m_dist[m_mesh.apex(h)]);
   }
 
   Index allocate(const Window& w)
