@@ -48,45 +48,76 @@ public:
 
   /// `corners[f]` are the three vertices of face `f` in counterclockwise order,
   /// `opposite[3f+i]` the halfedge on the other side of halfedge `3f+i` (or
-  /// `null_index` on the border), `length[3f+i]` its length.
+  /// `null_index` on the border), `length[3f+i]` its length (an edge's two
+  /// halfedges must agree; the one with the smaller index gives the length).
   void build(std::size_t number_of_vertices,
              const std::vector<std::array<Index, 3> >& corners,
-             std::vector<Index> opposite,
-             std::vector<double> length)
+             const std::vector<Index>& opposite,
+             const std::vector<double>& length)
   {
     const std::size_t nf = corners.size();
     if(opposite.size() != 3 * nf || length.size() != 3 * nf)
       throw std::invalid_argument("Intrinsic_mesh::build: inconsistent array sizes");
-    if(3 * nf >= std::size_t(null_index) || number_of_vertices >= std::size_t(null_index))
-      throw std::length_error("Intrinsic_mesh::build: mesh too large for 32-bit indices");
-
-    m_nv = number_of_vertices;
-    m_he.assign(3 * nf, Halfedge_record());
+    start_build(number_of_vertices, nf);
     for(std::size_t f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
-        if(corners[f][i] >= m_nv)
-          throw std::invalid_argument("Intrinsic_mesh::build: vertex index out of range");
-        m_he[3 * f + i].source = corners[f][i];
+        const Index h = Index(3 * f + i);
+        set_source(h, corners[f][i]);
+        set_opposite(h, opposite[h]);
+        set_length(h, length[h]);
       }
-    for(std::size_t h = 0; h < 3 * nf; ++h) {
-      if(!(length[h] >= 0) || !std::isfinite(length[h]))
-        throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
-      m_he[h].length = length[h];
-      m_he[h].opposite = opposite[h];
-    }
-    // one length per edge (the propagation reads a child's edge length from
-    // the face it leaves, not from the halfedge across): the halfedge with the
-    // smaller index gives it
-    for(std::size_t h = 0; h < 3 * nf; ++h) {
-      const Index o = m_he[h].opposite;
-      if(o == null_index) continue;
-      if(o >= 3 * nf || opposite[o] != Index(h))
-        throw std::invalid_argument("Intrinsic_mesh::build: inconsistent opposite halfedges");
-      if(o < h) m_he[h].length = m_he[o].length;
-    }
+    finish_build();
+  }
 
-    compute_face_frames();
-    compute_vertex_data();
+  /// Building in place (what build() does): `start_build()`, then the source,
+  /// opposite and length of every halfedge (lengths of interior edges: on
+  /// either halfedge), then `finish_build()`, which checks them and computes
+  /// the frames, flags and vertex stars.
+  void start_build(std::size_t number_of_vertices, std::size_t number_of_faces)
+  {
+    if(3 * number_of_faces >= std::size_t(null_index) || number_of_vertices >= std::size_t(null_index))
+      throw std::length_error("Intrinsic_mesh::build: mesh too large for 32-bit indices");
+    m_nv = number_of_vertices;
+    m_he.assign(3 * number_of_faces, Halfedge_record());
+    m_length_set.assign(3 * number_of_faces, 0);
+  }
+  void set_source(Index h, Index v) { m_he[h].source = v; }
+  void set_opposite(Index h, Index o) { m_he[h].opposite = o; }
+  void set_length(Index h, double l) { m_he[h].length = l; m_length_set[h] = 1; }
+  bool has_length(Index h) const { return m_length_set[h] != 0; }
+
+  /// `checked_topology`: the caller guarantees vertex indices in range,
+  /// opposite halfedges that are each other's, and both halfedges of each
+  /// interior edge given the same length (the face graph reader does): those
+  /// checks (random accesses) are skipped.
+  void finish_build(bool checked_topology = false)
+  {
+    const std::size_t nh = m_he.size();
+    for(std::size_t h = 0; h < nh && checked_topology; ++h) {
+      if(!m_length_set[h])
+        throw std::invalid_argument("Intrinsic_mesh::build: an edge has no length");
+      const double l = m_he[h].length;
+      if(!(l >= 0) || !std::isfinite(l))
+        throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
+    }
+    for(std::size_t h = 0; h < nh && !checked_topology; ++h) {
+      if(m_he[h].source >= m_nv)
+        throw std::invalid_argument("Intrinsic_mesh::build: vertex index out of range");
+      const Index o = m_he[h].opposite;
+      if(o != null_index && (o >= nh || m_he[o].opposite != Index(h)))
+        throw std::invalid_argument("Intrinsic_mesh::build: inconsistent opposite halfedges");
+      // one length per edge (the propagation reads a child's edge length from
+      // the face it leaves, not from the halfedge across): the halfedge with
+      // the smaller index gives it, if it was set
+      if(o != null_index && m_length_set[o] && (o < h || !m_length_set[h])) m_he[h].length = m_he[o].length;
+      else if(!m_length_set[h])
+        throw std::invalid_argument("Intrinsic_mesh::build: an edge has no length");
+      const double l = m_he[h].length;
+      if(!(l >= 0) || !std::isfinite(l))
+        throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
+    }
+    std::vector<char>().swap(m_length_set);
+    compute_face_and_vertex_data();
   }
 
   std::size_t number_of_vertices() const { return m_nv; }
@@ -109,7 +140,16 @@ public:
   /// triangle inequality: windows never cross it, its vertices are saddles.
   bool is_degenerate_face(Index f) const { return m_degenerate_face[f] != 0; }
 
-  double angle_sum(Index v) const { return m_angle_sum[v]; }
+  /// the sum of the corner angles at `v` (computed on demand: acos per corner)
+  double angle_sum(Index v) const
+  {
+    double sum = 0;
+    for(const Index* it = outgoing_begin(v); it != outgoing_end(v); ++it) {
+      const Index h = *it;
+      sum += corner_angle(m_he[next(h)].length, m_he[h].length, m_he[prev(h)].length);
+    }
+    return sum;
+  }
   bool is_border(Index v) const { return (m_vflags[v] & BORDER) != 0; }
   bool is_saddle(Index v) const { return (m_vflags[v] & SADDLE) != 0; }
   bool is_isolated(Index v) const { return (m_vflags[v] & ISOLATED) != 0; }
@@ -136,38 +176,6 @@ public:
   double mean_edge_length() const { return m_mean_length; }
 
 private:
-  void compute_face_frames()
-  {
-    const std::size_t nh = m_he.size();
-    m_degenerate_face.assign(nh / 3, 0);
-    double sum = 0;
-    for(std::size_t h = 0; h < nh; ++h) sum += m_he[h].length;
-    m_mean_length = nh ? sum / double(nh) : 0.;
-
-    for(std::size_t f = 0; f < nh / 3; ++f) {
-      for(int i = 0; i < 3; ++i) {
-        const Index h = Index(3 * f + i);
-        const double a = m_he[h].length;         // base
-        const double b = m_he[prev(h)].length;   // apex -> source(h)
-        const double c = m_he[next(h)].length;   // target(h) -> apex
-        if(!(a > 0)) { m_degenerate_face[f] = 1; continue; }
-        const double x = (a * a + b * b - c * c) / (2 * a);
-        const double y2 = b * b - x * x;
-        m_he[h].apex_x = x;
-        m_he[h].apex_y = y2 > 0 ? std::sqrt(y2) : 0.;
-      }
-      // Degenerate when an edge is negligible against the longest one or the
-      // triangle inequality fails beyond rounding.  Zero-height faces with
-      // proper edges (needles, caps) are not degenerate: windows cross them as
-      // the limit of thin triangles.
-      const double l0 = m_he[3 * f].length, l1 = m_he[3 * f + 1].length, l2 = m_he[3 * f + 2].length;
-      const double lmax = std::max(l0, std::max(l1, l2));
-      const double lmin = std::min(l0, std::min(l1, l2));
-      if(!(lmin > 1e-12 * lmax) || lmax > (l0 + l1 + l2 - lmax) * (1 + 1e-12))
-        m_degenerate_face[f] = 1;
-    }
-  }
-
   static double corner_angle(double opposite_len, double adj1, double adj2)
   {
     if(!(adj1 > 0) || !(adj2 > 0)) return 0.;
@@ -176,43 +184,112 @@ private:
     return std::acos(c);
   }
 
-  void compute_vertex_data()
+  // Angle sums without acos: the corners' unit complex numbers (cos, sin) are
+  // multiplied around each vertex, counting the turns completed (each corner
+  // adds an angle in [0, pi], so a turn is completed exactly when the product
+  // goes from the lower half-plane [pi, 2 pi) to the upper one [0, pi)).  The
+  // sines come from the face area (Kahan's formula), accurate for thin corners.
+  struct Angle_accumulator
   {
-    const std::size_t nh = m_he.size();
-    const double two_pi = 2 * 3.14159265358979323846;
-    m_angle_sum.assign(m_nv, 0.);
-    m_vflags.assign(m_nv, 0);
-    std::vector<char> touches_degenerate(m_nv, 0);
-    std::vector<char> has_face(m_nv, 0);
-    for(std::size_t h = 0; h < nh; ++h) {
-      const Index v = m_he[h].source;
-      has_face[v] = 1;
-      // angle at source(h), between h and prev(h)
-      m_angle_sum[v] += corner_angle(m_he[next(Index(h))].length, m_he[h].length, m_he[prev(Index(h))].length);
-      if(m_he[h].opposite == null_index) {
-        m_vflags[m_he[h].source] |= BORDER;
-        m_vflags[m_he[next(Index(h))].source] |= BORDER;
-      }
-      if(m_degenerate_face[h / 3]) touches_degenerate[v] = 1;
+    double x = 1, y = 0;
+    int turns = 0;
+    static bool upper(double x, double y) { return y > 0 || (y == 0 && x > 0); }
+    void add(double c, double s)
+    {
+      const bool was_upper = upper(x, y);
+      const double nx = x * c - y * s, ny = x * s + y * c;
+      x = nx; y = ny;
+      if(!was_upper && upper(x, y)) ++turns;
     }
+    // is the angle of (x, y), in the upper half-plane, larger than `eps` (tiny)?
+    static bool upper_exceeds(double x, double y, double eps) { return x > 0 ? y > eps * x : true; }
+    // is the sum larger than k pi (1 + 1e-12), for k = 1 or 2?
+    bool exceeds(int k) const
+    {
+      const double pi = 3.14159265358979323846;
+      if(k == 2) {  // 2 pi
+        if(turns != 1) return turns > 1;
+        return upper(x, y) ? upper_exceeds(x, y, 2 * pi * 1e-12) : true;
+      }
+      // pi
+      if(turns != 0) return true;
+      if(upper(x, y)) return false;
+      return upper_exceeds(-x, -y, pi * 1e-12);  // the angle beyond pi
+    }
+  };
+
+  void compute_face_and_vertex_data()
+  {
+    const std::size_t nh = m_he.size(), nf = nh / 3;
+    m_degenerate_face.assign(nf, 0);
+    m_vflags.assign(m_nv, 0);
+    std::vector<Angle_accumulator> angles(m_nv);
+    double sum = 0;
+    for(std::size_t f = 0; f < nf; ++f) {
+      Halfedge_record* r = &m_he[3 * f];
+      const double l[3] = {r[0].length, r[1].length, r[2].length};
+      sum += l[0]; sum += l[1]; sum += l[2];
+      // Degenerate when an edge is negligible against the longest one or the
+      // triangle inequality fails beyond rounding.  Zero-height faces with
+      // proper edges (needles, caps) are not degenerate: windows cross them as
+      // the limit of thin triangles.
+      const double lmax = std::max(l[0], std::max(l[1], l[2]));
+      const double lmin = std::min(l[0], std::min(l[1], l[2]));
+      const bool degenerate = !(lmin > 1e-12 * lmax) || lmax > (l[0] + l[1] + l[2] - lmax) * (1 + 1e-12);
+      m_degenerate_face[f] = degenerate ? 1 : 0;
+      for(int i = 0; i < 3; ++i) {
+        const double a = l[i];             // base
+        const double b = l[(i + 2) % 3];   // apex -> source(h)
+        const double c = l[(i + 1) % 3];   // target(h) -> apex
+        if(!(a > 0)) continue;
+        const double x = (a * a + b * b - c * c) / (2 * a);
+        const double y2 = b * b - x * x;
+        r[i].apex_x = x;
+        r[i].apex_y = y2 > 0 ? std::sqrt(y2) : 0.;
+      }
+      for(int i = 0; i < 3; ++i) {
+        if(r[i].opposite == null_index) {
+          m_vflags[r[i].source] |= BORDER;
+          m_vflags[r[(i + 1) % 3].source] |= BORDER;
+        }
+        if(degenerate) m_vflags[r[i].source] |= SADDLE;  // (the angles do not matter then)
+      }
+      if(degenerate) continue;
+      // twice the area, Kahan's formula with p >= q >= t
+      double p = l[0], q = l[1], t = l[2];
+      if(p < q) std::swap(p, q);
+      if(q < t) std::swap(q, t);
+      if(p < q) std::swap(p, q);
+      const double k = (p + (q + t)) * (t - (p - q)) * (t + (p - q)) * (p + (q - t));
+      const double twice_area = k > 0 ? 0.5 * std::sqrt(k) : 0.;
+      for(int i = 0; i < 3; ++i) {
+        // the corner at source(3f+i), between its halfedge and the previous one
+        const double adj1 = l[i], adj2 = l[(i + 2) % 3], opp = l[(i + 1) % 3];
+        const double inv = 1 / (adj1 * adj2);
+        double cs = (adj1 * adj1 + adj2 * adj2 - opp * opp) * 0.5 * inv;
+        cs = cs < -1 ? -1 : (cs > 1 ? 1 : cs);
+        angles[r[i].source].add(cs, twice_area * inv);
+      }
+    }
+    m_mean_length = nh ? sum / double(nh) : 0.;
+
+    // CSR of outgoing halfedges, each vertex's in increasing order
+    m_out_begin.assign(m_nv + 1, 0);
+    for(std::size_t h = 0; h < nh; ++h) ++m_out_begin[m_he[h].source];
+    Index acc = 0;
+    for(std::size_t v = 0; v <= m_nv; ++v) { acc += m_out_begin[v]; m_out_begin[v] = acc; }  // ends
+    m_out.resize(nh);
+    for(std::size_t h = nh; h-- > 0; ) m_out[--m_out_begin[m_he[h].source]] = Index(h);
+
     for(std::size_t v = 0; v < m_nv; ++v) {
-      if(!has_face[v]) { m_vflags[v] |= ISOLATED; continue; }
-      const bool border = (m_vflags[v] & BORDER) != 0;
+      if(m_out_begin[v] == m_out_begin[v + 1]) { m_vflags[v] |= ISOLATED; continue; }
       // A shortest path can pass through a vertex only where the total angle on
       // at least one side exceeds pi: interior vertices with angle sum above
       // 2 pi, border vertices above pi.  Flat vertices (2 pi up to rounding) are
       // not saddles: windows sweep straight across them.
-      const double limit = border ? two_pi / 2 : two_pi;
-      if(m_angle_sum[v] > limit * (1 + 1e-12) || touches_degenerate[v])
-        m_vflags[v] |= SADDLE;
+      const bool border = (m_vflags[v] & BORDER) != 0;
+      if(angles[v].exceeds(border ? 1 : 2)) m_vflags[v] |= SADDLE;
     }
-    // CSR of outgoing halfedges
-    m_out_begin.assign(m_nv + 1, 0);
-    for(std::size_t h = 0; h < nh; ++h) ++m_out_begin[m_he[h].source + 1];
-    for(std::size_t v = 0; v < m_nv; ++v) m_out_begin[v + 1] += m_out_begin[v];
-    m_out.resize(nh);
-    std::vector<Index> fill(m_out_begin.begin(), m_out_begin.end() - 1);
-    for(std::size_t h = 0; h < nh; ++h) m_out[fill[m_he[h].source]++] = Index(h);
   }
 
   std::size_t m_nv = 0;
@@ -226,8 +303,8 @@ private:
   };
   std::vector<Halfedge_record> m_he;
   std::vector<char> m_degenerate_face;
-  std::vector<double> m_angle_sum;   // per vertex
   std::vector<unsigned char> m_vflags;
+  std::vector<char> m_length_set;   // while building
   std::vector<Index> m_out_begin, m_out;
   double m_mean_length = 0;
 };
