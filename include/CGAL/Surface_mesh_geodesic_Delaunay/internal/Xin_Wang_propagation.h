@@ -48,7 +48,7 @@ class Xin_Wang_propagation
   // competitor are kept (pruning them could only lose exactness)
   static constexpr double rel_eps = 1e-12;
 
-  struct Window
+  struct alignas(64) Window
   {
     double b0, b1;   // covered interval on the halfedge, 0 <= b0 <= b1 <= length
     double sx, sy;   // unfolded (pseudo-)source image in the halfedge frame, sy <= 0
@@ -392,6 +392,8 @@ private:
     if(b != null_index) prefetch(&m_hstate[b]);
     if(o != null_index) m_mesh.prefetch(Intrinsic_mesh::prev(o));
     prefetch(&m_dist[m_mesh.apex(h)]);
+    const Index head = m_hstate[h].pending_head;  // (the state was fetched 4 events ago)
+    if(head != null_index && head != e.hint) prefetch(&m_windows[head]);
   }
 
   Index allocate(const Window& w)
