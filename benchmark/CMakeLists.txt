@@ -19,3 +19,6 @@ smgd_add_benchmark(benchmark_exact_geodesic benchmark_exact_geodesic.cpp)
 
 # geodesic Voronoi labelling + Delaunay dual + validity, 600 to 10,000 samples
 smgd_add_benchmark(benchmark_geodesic_Delaunay benchmark_geodesic_Delaunay.cpp)
+
+# isotropic simplification: the paper's Table I, and quality against CGAL's remeshing/simplification
+smgd_add_benchmark(benchmark_isotropic_simplification benchmark_isotropic_simplification.cpp)
