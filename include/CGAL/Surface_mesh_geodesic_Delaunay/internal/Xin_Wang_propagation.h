@@ -314,6 +314,8 @@ private:
   void reset_results()
   {
     for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
+    if(!m_vertex_parent.empty())
+      for(Index v : m_touched_vertices) m_vertex_parent[v] = null_index;
     m_touched_vertices.clear();
     for(Index h : m_touched_halfedges) {
       m_hstate[h] = Halfedge_state();
@@ -322,7 +324,6 @@ private:
     m_windows.clear();
     m_free.clear();
     m_kept.clear();
-    m_vertex_parent.clear();
     m_halfedge_window_begin.clear();
     m_halfedge_windows.clear();
     m_queue = decltype(m_queue)();
@@ -475,7 +476,7 @@ private:
 
   void touch_halfedge(Index h)
   {
-    if(!m_hstate[h].touched) { m_hstate[h].touched = 1; m_touched_halfedges.push_back(h); }
+    if(!m_hstate[h].touched) { m_hstate[h].touched = Index(m_touched_halfedges.size() + 1); m_touched_halfedges.push_back(h); }
   }
 
   // Xin-Wang filter on the two endpoints v1 = source(h), v2 = target(h) of the
@@ -857,13 +858,17 @@ private:
 
   void index_windows_by_halfedge()
   {
-    const std::size_t nh = m_mesh.number_of_halfedges();
-    m_halfedge_window_begin.assign(nh + 1, 0);
-    for(Index id : m_kept) ++m_halfedge_window_begin[m_windows[id].halfedge + 1];
-    for(std::size_t h = 0; h < nh; ++h) m_halfedge_window_begin[h + 1] += m_halfedge_window_begin[h];
+    // counting sort over the touched halfedges only (slot: Halfedge_state::touched - 1),
+    // so that a small run costs what it touched
+    for(Index id : m_kept) touch_halfedge(m_windows[id].halfedge);
+    const std::size_t nt = m_touched_halfedges.size();
+    m_halfedge_window_begin.assign(nt + 1, 0);
+    for(Index id : m_kept) ++m_halfedge_window_begin[m_hstate[m_windows[id].halfedge].touched];
+    for(std::size_t t = 0; t < nt; ++t) m_halfedge_window_begin[t + 1] += m_halfedge_window_begin[t];
     m_halfedge_windows.resize(m_kept.size());
-    std::vector<Index> fill(m_halfedge_window_begin.begin(), m_halfedge_window_begin.end() - 1);
-    for(Index id : m_kept) m_halfedge_windows[fill[m_windows[id].halfedge]++] = id;
+    for(Index id : m_kept) m_halfedge_windows[m_halfedge_window_begin[m_hstate[m_windows[id].halfedge].touched - 1]++] = id;
+    for(std::size_t t = nt; t > 0; --t) m_halfedge_window_begin[t] = m_halfedge_window_begin[t - 1];
+    m_halfedge_window_begin[0] = 0;
   }
 
   struct Best
@@ -902,7 +907,9 @@ private:
       const Index h = 3 * f + Index(i);
       double qx, qy;
       face_point_in_frame(f, w, h, qx, qy);
-      for(Index k = m_halfedge_window_begin[h]; k < m_halfedge_window_begin[h + 1]; ++k) {
+      const Index t = m_hstate[h].touched;  // slot + 1; 0: no window
+      if(t == 0) continue;
+      for(Index k = m_halfedge_window_begin[t - 1]; k < m_halfedge_window_begin[t]; ++k) {
         const Window& win = m_windows[m_halfedge_windows[k]];
         const double den = qy - win.sy;
         if(!(den > 0)) continue;
@@ -1068,7 +1075,7 @@ private:
     double apex_x = 0;               // ... and where its ray crossed the edge (one angle, one split)
     double pending_key = infinity;   // smallest key of the windows waiting on it (EDGE_BATCHED)
     Index pending_head = null_index; // those windows, linked through Window::next
-    Index touched = 0;
+    Index touched = 0;               // 0, or 1 + the position in m_touched_halfedges
   };
   std::vector<Halfedge_state> m_hstate;
   std::vector<Index> m_touched_halfedges;
