@@ -345,8 +345,7 @@ private:
       if(!targets.empty() && targets.all_final(lower, m_dist, m_touched_vertices.size())) { stop_key = lower; return; }
       m_bucket_work.clear();
       m_bucket_work.swap(m_buckets[m_bucket_current]);
-      std::sort(m_bucket_work.begin(), m_bucket_work.end(),
-                [](const Event& a, const Event& b) { return a.id < b.id || (a.id == b.id && a.key < b.key); });
+      sort_by_id(m_bucket_work);
       m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_bucket_work.size());
       // The bucket's halfedges are spread over the mesh: fetch what the
       // batches a few steps ahead will read (their state, first window and
@@ -395,6 +394,33 @@ private:
     prefetch(&m_dist[m_mesh.apex(h)]);
     const Index head = m_hstate[h].pending_head;  // (the state was fetched 4 events ago)
     if(head != null_index && head != e.hint) prefetch(&m_windows[head]);
+  }
+
+  // Stable LSD radix sort on the id (three 11-bit passes; a pass whose digit
+  // is the same for all events is skipped).  Only the id order matters: of the
+  // events of one halfedge or vertex exactly one is not stale (pushed only
+  // when its key decreases), whatever their order.
+  void sort_by_id(std::vector<Event>& v)
+  {
+    const std::size_t n = v.size();
+    if(n < 256) {
+      std::sort(v.begin(), v.end(), [](const Event& a, const Event& b) { return a.id < b.id; });
+      return;
+    }
+    m_sort_scratch.resize(n);
+    Event* from = v.data();
+    Event* to = m_sort_scratch.data();
+    for(int pass = 0; pass < 3; ++pass) {
+      const int shift = 11 * pass;
+      std::fill(m_sort_count, m_sort_count + 2048, Index(0));
+      for(std::size_t i = 0; i < n; ++i) ++m_sort_count[(from[i].id >> shift) & 2047];
+      if(m_sort_count[(from[0].id >> shift) & 2047] == n) continue;  // one digit: nothing to do
+      Index sum = 0;
+      for(std::size_t d = 0; d < 2048; ++d) { const Index c = m_sort_count[d]; m_sort_count[d] = sum; sum += c; }
+      for(std::size_t i = 0; i < n; ++i) to[m_sort_count[(from[i].id >> shift) & 2047]++] = from[i];
+      std::swap(from, to);
+    }
+    if(from != v.data()) std::copy(from, from + n, v.data());
   }
 
   Index allocate(const Window& w)
@@ -1097,7 +1123,8 @@ private:
   std::priority_queue<Event, std::vector<Event>, std::greater<Event> > m_queue;
   static constexpr std::size_t max_buckets = std::size_t(1) << 24;
   std::vector<std::vector<Event> > m_buckets;   // BUCKETED
-  std::vector<Event> m_bucket_work;
+  std::vector<Event> m_bucket_work, m_sort_scratch;
+  Index m_sort_count[2048];
   std::size_t m_bucket_current = 0;
   double m_bucket_width = 1;
   double m_bucket_factor = 1;  // bucket width / mean edge length
