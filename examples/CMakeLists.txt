@@ -13,16 +13,20 @@ smgd_add_program(geodesic_distances geodesic_distances.cpp)
 # the API of the exact geodesics, for the user manual
 smgd_add_program(exact_geodesic_distances_example exact_geodesic_distances_example.cpp)
 
+# isotropic simplification by evolving the geodesic Delaunay triangulation, from the command line
+smgd_add_program(isotropic_simplification isotropic_simplification.cpp)
+
 # --- add further examples here ------------------------------------------------------------------
 
 set(SMGD_DEMO_MESH "${SMGD_DATA_DIR}/meshes/bunny00.off")
 add_custom_target(demo
                   COMMAND mesh_info "${SMGD_DEMO_MESH}"
-                  COMMAND geodesic_distances "${SMGD_DEMO_MESH}" --random-sources 2000 --seed 1
-                          --output "${CMAKE_BINARY_DIR}/bunny00_geodesic_distances.txt"
-                  DEPENDS mesh_info geodesic_distances
+                  COMMAND isotropic_simplification "${SMGD_DEMO_MESH}" "${CMAKE_BINARY_DIR}/bunny00_2000.off"
+                          --vertices 2000 --seed 1
+                  COMMAND mesh_info "${CMAKE_BINARY_DIR}/bunny00_2000.off"
+                  DEPENDS mesh_info isotropic_simplification
                   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-                  COMMENT "demo: mesh_info, then exact geodesic distances from 2000 random sources on ${SMGD_DEMO_MESH}"
+                  COMMENT "demo: simplify ${SMGD_DEMO_MESH} to 2000 vertices by evolving its geodesic Delaunay triangulation"
                   USES_TERMINAL
                   VERBATIM)
 
@@ -39,6 +43,3 @@ endif()
 
 # geodesic Voronoi diagram and Delaunay triangulation of vertex samples from the command line
 smgd_add_program(geodesic_delaunay geodesic_delaunay.cpp)
-
-# isotropic simplification by evolving the geodesic Delaunay triangulation, from the command line
-smgd_add_program(isotropic_simplification isotropic_simplification.cpp)

@@ -120,6 +120,14 @@ int main(int argc, char** argv)
     if(input == output || same_file(input, output))
       throw Usage_error("the output '" + output + "' is the input: refusing to overwrite it");
 
+    {
+      // fail before the work, not after it, when the output cannot be written
+      const std::string probe = smgd_cli::temporary_name(output);
+      FILE* f = std::fopen(probe.c_str(), "w");
+      if(!f) throw Input_error("cannot write '" + output + "'");
+      std::fclose(f);
+      std::remove(probe.c_str());
+    }
     Mesh mesh;
     std::vector<std::vector<std::size_t> > polygons;
     smgd_cli::read_triangle_mesh_in_file_order(input, mesh, polygons);
@@ -160,7 +168,7 @@ int main(int argc, char** argv)
                 r.reused_propagations);
     return 0;
   } catch(const Usage_error& e) {
-    std::cerr << "isotropic_simplification: " << e.what() << "\n" << usage << "\n";
+    std::cerr << "isotropic_simplification: " << e.what() << " (" << usage << ")\n";
     return 2;
   } catch(const std::exception& e) {
     std::cerr << "isotropic_simplification: " << e.what() << "\n";

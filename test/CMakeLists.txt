@@ -111,3 +111,9 @@ set_tests_properties(data.configure_without_tarball PROPERTIES LABELS "install" 
 smgd_add_test_executable(test_geodesic_Delaunay test_geodesic_Delaunay.cpp)
 
 smgd_add_cli_test(geodesic_delaunay)
+
+# isotropic simplification: topology on real meshes, the paper's rule by brute force with SMSP,
+# determinism and thread-count invariance, the visitor, bad input
+smgd_add_test_executable(test_isotropic_simplification test_isotropic_simplification.cpp)
+
+smgd_add_cli_test(isotropic_simplification)

@@ -65,6 +65,8 @@ struct Isotropic_simplification_result
   bool cancelled = false;
   /// the number of bounded exact propagations run for the candidates, and of those reused
   std::size_t propagations = 0, reused_propagations = 0;
+  /// the number of edge flips of the output optimisation (`number_of_relaxation_steps`)
+  std::size_t flips = 0;
   /// seconds spent choosing the initial samples
   double seconds_sampling = 0;
   /// seconds spent on the triangulation of the initial samples and its candidates' distances
@@ -80,6 +82,8 @@ struct Isotropic_simplification_result
   double seconds_repair = 0;
   /// seconds spent writing the output mesh
   double seconds_extraction = 0;
+  /// seconds spent optimising the output (flips and relaxation, `number_of_relaxation_steps`)
+  double seconds_relaxation = 0;
   /// seconds from the call to the return
   double seconds_total = 0;
 };

@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Sample_evolution.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
@@ -130,6 +131,16 @@ std::vector<std::vector<std::size_t> > border_loops(const TriangleMesh& tm, cons
   return loops;
 }
 
+// the caller's object when passed with `std::ref()`, else a copy of the pack's, or the default
+template <class NamedParameters>
+decltype(auto) visitor_of(const NamedParameters& np, Default_isotropic_simplification_visitor& default_visitor)
+{
+  if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value)
+    return (default_visitor);
+  else
+    return CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
+}
+
 template <class Visitor>
 bool call_visitor(Visitor& v, const Isotropic_simplification_result& r) { return v.iteration_done(r); }
 template <class Visitor>
@@ -178,7 +189,14 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *   \cgalParamNBegin{number_of_iterations}
  *     \cgalParamDescription{the largest number of iterations}
  *     \cgalParamType{`std::size_t`}
- *     \cgalParamDefault{`30`}
+ *     \cgalParamDefault{`10`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_relaxation_steps}
+ *     \cgalParamDescription{rounds of output optimisation after the evolution: edge flips towards
+ *       valence 6, then every interior vertex moved to the area-weighted centroid of its
+ *       triangles and projected onto the input (the topology and the vertex count stay)}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{tolerance}
  *     \cgalParamDescription{stop when the largest deviation of a sample is below this value}
@@ -207,8 +225,8 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *     \cgalParamDefault{`Sampling_strategy::RANDOM`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
- *     \cgalParamDescription{called after every iteration, may stop the evolution; it is copied,
- *       `std::ref(v)` passes `v` itself}
+ *     \cgalParamDescription{called after every iteration, may stop the evolution; pass
+ *       `std::ref(v)` for the calls to reach `v` itself rather than a copy}
  *     \cgalParamType{a class like `Default_isotropic_simplification_visitor`}
  *     \cgalParamDefault{`Default_isotropic_simplification_visitor()`}
  *   \cgalParamNEnd
@@ -272,7 +290,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const std::size_t default_count = (std::max)(std::size_t(4), nv / 10);
   const std::size_t wanted = choose_parameter(get_parameter(np_in, internal_np::number_of_vertices), default_count);
   const std::size_t max_iterations =
-    choose_parameter(get_parameter(np_in, CGAL::internal_np::number_of_iterations), std::size_t(30));
+    choose_parameter(get_parameter(np_in, CGAL::internal_np::number_of_iterations), std::size_t(10));
   const double tolerance = choose_parameter(get_parameter(np_in, internal_np::tolerance), 0.);
   const Evolution_mode mode = choose_parameter(get_parameter(np_in, internal_np::evolution_mode), Evolution_mode::DEFAULT);
   const Sampling_strategy strategy =
@@ -285,8 +303,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const unsigned threads = (std::max)(1u, unsigned(choose_parameter(get_parameter(np_in, internal_np::number_of_threads),
                                                                      default_threads)));
   Default_isotropic_simplification_visitor default_visitor;
-  // a copy; `std::ref(v)` passes the caller's object itself
-  auto visitor = choose_parameter(get_parameter_reference(np_in, CGAL::internal_np::visitor), default_visitor);
+  auto&& visitor = internal::visitor_of(np_in, default_visitor);
+  const std::size_t relaxation_steps =
+    choose_parameter(get_parameter(np_in, CGAL::internal_np::number_of_relaxation_steps),
+                     std::size_t(mode == Evolution_mode::PAPER ? 0 : 3));
   if(!(tolerance >= 0))
     throw std::invalid_argument("isotropic simplification: the tolerance must be >= 0");
 
@@ -357,9 +377,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // ---- evolution
   internal::Evolution_rule rule;
   if(mode == Evolution_mode::IMPROVED) {
+    // measured on bunny00 -> 2000 (see the manual): the pull towards the mean length and the
+    // independent moves stop the paper's oscillation; a 2-ring costs more for no gain
     rule.ring_depth = 1;
-    rule.length_pull = 0;
-    rule.independent_moves = false;
+    rule.length_pull = 1;
+    rule.independent_moves = true;
   }
   internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, threads);
   std::vector<vertex_descriptor> sample_vertices;
@@ -410,6 +432,20 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const auto t_extract = std::chrono::steady_clock::now();
   dt.extract(tm_out, np_out);
   result.seconds_extraction = internal::seconds_since(t_extract);
+  const auto t_relax = std::chrono::steady_clock::now();
+  if(relaxation_steps > 0 && !faces(tm_out).empty()) {
+    typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
+    Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
+                                       get_property_map(CGAL::vertex_point, tm_out));
+    const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
+                                     get_const_property_map(CGAL::vertex_point, tm_in));
+    internal::Projected_relaxation<TriangleMesh, Vpm, Gt> relaxation(tm_in, vpm);
+    for(std::size_t k = 0; k < relaxation_steps; ++k) {
+      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt());
+      relaxation.step(tm_out, out_vpm);
+    }
+  }
+  result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);
   return result;
 }

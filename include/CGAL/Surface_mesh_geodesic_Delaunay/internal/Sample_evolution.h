@@ -196,7 +196,6 @@ public:
       samples[i] = to;
       ++moved;
     }
-    for(std::size_t i = 0; i < m; ++i) m_mark[samples[i]] = 0;
     std::fill(m_mark.begin(), m_mark.end(), 0);
     return moved;
   }

@@ -1,0 +1,409 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Isotropic simplification by evolving the geodesic Delaunay triangulation: topology kept on
+// real meshes (genus 0 and > 0, borders, several components), the paper's rule checked by brute
+// force against CGAL's Surface_mesh_shortest_path, convergence, determinism and thread-count
+// invariance, the visitor, bad input.
+
+#include <smgd_support/data.h>
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace SMGD = CGAL::Surface_mesh_geodesic_Delaunay;
+namespace P = SMGD::parameters;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef SMGD::Geodesic_Delaunay_triangulation_3<Mesh> DT;
+typedef CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, Mesh> > SMSP;
+
+const Mesh& cached_mesh(const std::string& name)
+{
+  static std::map<std::string, Mesh> cache;
+  auto it = cache.find(name);
+  if(it == cache.end()) it = cache.emplace(name, smgd_support::load_mesh<Mesh>(name)).first;
+  return it->second;
+}
+
+// per connected component (in the order of the smallest vertex index): Euler characteristic
+// and number of border loops
+std::vector<std::pair<long, std::size_t> > component_topology(const Mesh& m)
+{
+  std::vector<std::size_t> fcc(num_faces(m));
+  const std::size_t nc = CGAL::Polygon_mesh_processing::connected_components(m, CGAL::make_property_map(fcc));
+  std::vector<long> v(nc, 0), e(nc, 0), f(nc, 0);
+  std::vector<std::size_t> loops(nc, 0);
+  std::vector<std::size_t> vc(num_vertices(m), nc);
+  for(auto fd : faces(m))
+    for(auto vd : CGAL::vertices_around_face(halfedge(fd, m), m)) vc[std::size_t(vd)] = fcc[std::size_t(fd)];
+  for(auto vd : vertices(m)) if(vc[std::size_t(vd)] < nc) ++v[vc[std::size_t(vd)]];
+  for(auto ed : edges(m)) ++e[vc[std::size_t(source(halfedge(ed, m), m))]];
+  for(auto fd : faces(m)) ++f[fcc[std::size_t(fd)]];
+  std::vector<Mesh::Halfedge_index> cycles;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(m, std::back_inserter(cycles));
+  for(auto h : cycles) ++loops[vc[std::size_t(source(h, m))]];
+  std::vector<std::pair<long, std::size_t> > out;
+  for(std::size_t c = 0; c < nc; ++c) out.emplace_back(v[c] - e[c] + f[c], loops[c]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct Topology_case { std::string mesh; std::size_t vertices; };
+
+class Simplified : public ::testing::TestWithParam<Topology_case> {};
+
+// the output is a valid, consistently oriented 2-manifold triangle mesh with the input's
+// Euler characteristic and border loops on every component, and the asked vertex count
+TEST_P(Simplified, keeps_the_topology_and_the_vertex_count)
+{
+  const Topology_case c = GetParam();
+  const Mesh& m = cached_mesh(c.mesh);
+  Mesh out;
+  std::map<vertex_descriptor, vertex_descriptor> to_input;
+  const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(
+    m, out, P::number_of_vertices(c.vertices).random_seed(3),
+    CGAL::parameters::vertex_to_vertex_map(boost::make_assoc_property_map(to_input)));
+  ASSERT_TRUE(r.valid);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  EXPECT_TRUE(CGAL::is_triangle_mesh(out));
+  EXPECT_EQ(num_vertices(out), c.vertices + r.samples_added_by_repair);
+  EXPECT_LE(r.samples_added_by_repair, c.vertices / 5) << "repair should be the exception";
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  for(auto v : vertices(out)) {
+    const Point& p = out.point(v);
+    EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+  }
+  // border loops are kept by samples on the border: every output border vertex comes from an
+  // input border vertex (and stays at its position).  Samples inserted by the repair are
+  // farthest vertices of failing cells, which may lie off the border.
+  for(auto h : halfedges(out)) {
+    if(r.samples_added_by_repair > 0) break;
+    if(!is_border(h, out)) continue;
+    const vertex_descriptor v = target(h, out);
+    ASSERT_TRUE(to_input.count(v));
+    EXPECT_TRUE(CGAL::is_border(to_input[v], m));
+    EXPECT_EQ(out.point(v), m.point(to_input[v]));
+  }
+  // the history has one entry per iteration, and ends no worse than it started
+  ASSERT_EQ(r.max_relative_deviation.size(), r.iterations + 1);
+  ASSERT_EQ(r.moved_samples.size(), r.iterations);
+  ASSERT_EQ(r.seconds_per_iteration.size(), r.iterations);
+  EXPECT_GE(r.iterations, 1u);
+  EXPECT_LT(r.mean_relative_deviation.back(), r.mean_relative_deviation.front());
+  // elephant-with-holes: the largest deviation is at samples pinned on its smallest holes
+  // (three border samples around a hole of a few edges, interior neighbours one spacing away),
+  // which no move changes much
+  const double slack = (c.mesh == "elephant-with-holes") ? 1.05 : 1.0;
+  EXPECT_LT(r.max_relative_deviation.back(), slack * r.max_relative_deviation.front());
+}
+
+std::vector<Topology_case> topology_cases()
+{
+  // elephant: closed, Euler characteristic -4; knot1: a torus knot (genus 1); handle: genus 1;
+  // elephant-with-holes (106 border loops: at least 3 samples each) and mech-holes-shark:
+  // borders; blobby_3cc: three components
+  return {{"elephant", 300}, {"knot1", 300}, {"handle", 150}, {"elephant-with-holes", 800},
+          {"mech-holes-shark", 400}, {"blobby_3cc", 200}};
+}
+
+INSTANTIATE_TEST_SUITE_P(real_meshes, Simplified, ::testing::ValuesIn(topology_cases()),
+                         [](const ::testing::TestParamInfo<Topology_case>& info) {
+                           std::string s = info.param.mesh + "_" + std::to_string(info.param.vertices);
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
+
+// ------------------------------------------------------------------ the paper's rule
+
+// SMSP asserts on border vertices given as vertices: give them as a corner of a face
+SMSP::Face_location smsp_location(const Mesh& m, vertex_descriptor v)
+{
+  for(auto h : CGAL::halfedges_around_target(v, m)) {
+    if(is_border(h, m)) continue;
+    const auto f = face(h, m);
+    SMSP::Barycentric_coordinates b = {{0, 0, 0}};
+    int k = 0;
+    for(auto g : CGAL::halfedges_around_face(halfedge(f, m), m)) {
+      if(source(g, m) == v) b[k] = 1;
+      ++k;
+    }
+    return SMSP::Face_location(f, b);
+  }
+  return SMSP::Face_location();
+}
+
+// One iteration of the paper's mode, redone by brute force: the Delaunay neighbours from our
+// Delaunay structure, every candidate's distances to them from CGAL's SMSP (one full run per
+// neighbour), the candidate of least standard deviation, moves applied in sample order without
+// two samples on one vertex.  Where the best two candidates of a sample score within 1e-9
+// (relative), either may win (the two oracles differ by ~1e-14).
+TEST(Paper_rule, one_iteration_matches_a_brute_force_evaluation_with_SMSP)
+{
+  const Mesh& m = cached_mesh("elephant");
+  std::vector<vertex_descriptor> start;
+  SMGD::random_vertex_samples(m, 60, std::back_inserter(start), P::random_seed(5));
+
+  DT dt(m);
+  dt.set_samples(start);
+  const std::size_t ns = start.size();
+  std::vector<std::vector<std::size_t> > nbr(ns);
+  for(const auto& e : dt.edges()) { nbr[e.first].push_back(e.second); nbr[e.second].push_back(e.first); }
+
+  std::vector<std::vector<double> > dist(ns);   // SMSP distance field of every sample
+  for(std::size_t j = 0; j < ns; ++j) {
+    SMSP smsp(m);
+    smsp.add_source_point(smsp_location(m, start[j]));
+    smsp.build_sequence_tree();
+    dist[j].resize(num_vertices(m));
+    for(auto v : vertices(m)) dist[j][std::size_t(v)] = smsp.shortest_distance_to_source_points(v).first;
+  }
+  std::set<vertex_descriptor> held(start.begin(), start.end());
+  std::vector<vertex_descriptor> proposal(ns);
+  std::vector<bool> ambiguous(ns, false);
+  for(std::size_t i = 0; i < ns; ++i) {
+    std::vector<vertex_descriptor> cand(1, start[i]);
+    for(auto w : CGAL::vertices_around_target(start[i], m)) if(!held.count(w)) cand.push_back(w);
+    std::vector<std::pair<double, vertex_descriptor> > scored;
+    for(std::size_t q = 0; q < cand.size(); ++q) {
+      double mean = 0, var = 0;
+      for(std::size_t j : nbr[i]) mean += dist[j][std::size_t(cand[q])];
+      mean /= double(nbr[i].size());
+      for(std::size_t j : nbr[i]) var += CGAL::square(dist[j][std::size_t(cand[q])] - mean);
+      scored.emplace_back(var / double(nbr[i].size()), cand[q]);
+    }
+    const double current = scored.front().first;
+    std::stable_sort(scored.begin() + 1, scored.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    proposal[i] = (scored.size() > 1 && scored[1].first < current) ? scored[1].second : start[i];
+    const double best = std::min(current, scored.size() > 1 ? scored[1].first : current);
+    for(std::size_t q = 0; q < scored.size(); ++q)
+      if(scored[q].second != proposal[i] && std::abs(scored[q].first - best) <= 1e-9 * best) ambiguous[i] = true;
+  }
+  std::set<vertex_descriptor> marked(start.begin(), start.end());
+  std::vector<vertex_descriptor> expected = start;
+  for(std::size_t i = 0; i < ns; ++i)
+    if(proposal[i] != start[i] && !marked.count(proposal[i])) { marked.insert(proposal[i]); expected[i] = proposal[i]; }
+
+  Mesh out;
+  std::map<vertex_descriptor, vertex_descriptor> to_input;
+  const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(
+    m, out,
+    P::evolution_mode(P::initial_samples(start), SMGD::Evolution_mode::PAPER).number_of_iterations(std::size_t(1)),
+    CGAL::parameters::vertex_to_vertex_map(boost::make_assoc_property_map(to_input)));
+  ASSERT_EQ(r.iterations, 1u);
+  // repair, if needed, adds samples after the iteration; the evolved ones are all there
+  std::set<vertex_descriptor> got;
+  for(const auto& p : to_input) got.insert(p.second);
+  ASSERT_EQ(got.size(), ns + r.samples_added_by_repair);
+  std::size_t moved = 0, checked = 0;
+  for(std::size_t i = 0; i < ns; ++i) {
+    moved += (expected[i] != start[i]);
+    if(ambiguous[i]) continue;
+    ++checked;
+    EXPECT_TRUE(got.count(expected[i])) << "sample " << i << " should be at vertex " << expected[i];
+  }
+  EXPECT_EQ(r.moved_samples.front(), moved);
+  EXPECT_GE(checked, ns - ns / 10);
+  EXPECT_GT(moved, ns / 4) << "the check should see samples move";
+  // the deviation before the move is the one of the initial triangulation, by SMSP
+  double max_dev = 0;
+  for(std::size_t i = 0; i < ns; ++i) {
+    if(nbr[i].size() < 2) continue;
+    double mean = 0, var = 0;
+    for(std::size_t j : nbr[i]) mean += dist[j][std::size_t(start[i])];
+    mean /= double(nbr[i].size());
+    for(std::size_t j : nbr[i]) var += CGAL::square(dist[j][std::size_t(start[i])] - mean);
+    max_dev = std::max(max_dev, std::sqrt(var / double(nbr[i].size())) / mean);
+  }
+  EXPECT_NEAR(r.max_relative_deviation.front(), max_dev, 1e-9 * max_dev);
+}
+
+// ------------------------------------------------------------------ modes, determinism, threads
+
+struct Output_points
+{
+  std::vector<Point> points;
+  std::vector<std::size_t> faces;
+  bool operator==(const Output_points& o) const { return points == o.points && faces == o.faces; }
+};
+
+Output_points snapshot(const Mesh& out)
+{
+  Output_points s;
+  for(auto v : vertices(out)) s.points.push_back(out.point(v));
+  for(auto f : faces(out))
+    for(auto v : CGAL::vertices_around_face(halfedge(f, out), out)) s.faces.push_back(std::size_t(v));
+  return s;
+}
+
+TEST(Determinism, same_seed_same_output_for_one_and_two_threads)
+{
+  const Mesh& m = cached_mesh("knot1");
+  for(SMGD::Evolution_mode mode : {SMGD::Evolution_mode::PAPER, SMGD::Evolution_mode::IMPROVED}) {
+    Mesh a, b, c;
+    SMGD::isotropic_simplification(m, a, P::number_of_threads(P::evolution_mode(P::number_of_vertices(250), mode), 1u));
+    SMGD::isotropic_simplification(m, b, P::number_of_threads(P::evolution_mode(P::number_of_vertices(250), mode), 2u));
+    SMGD::isotropic_simplification(m, c, P::number_of_threads(P::evolution_mode(P::number_of_vertices(250), mode), 2u));
+    EXPECT_TRUE(snapshot(a) == snapshot(b)) << "1 and 2 threads differ";
+    EXPECT_TRUE(snapshot(b) == snapshot(c)) << "two runs differ";
+    Mesh d;
+    SMGD::isotropic_simplification(m, d, P::evolution_mode(P::number_of_vertices(250), mode).random_seed(99));
+    EXPECT_FALSE(snapshot(a) == snapshot(d)) << "another seed should give another output";
+  }
+}
+
+// mean over a run of the change of the largest deviation per iteration is not positive, and
+// the paper's Jacobi rule is the one that oscillates
+TEST(Convergence, the_improved_mode_lowers_the_deviation_more_than_the_paper)
+{
+  const Mesh& m = cached_mesh("elephant");
+  Mesh out;
+  const auto paper = SMGD::isotropic_simplification(
+    m, out, P::evolution_mode(P::number_of_vertices(400), SMGD::Evolution_mode::PAPER).number_of_iterations(std::size_t(12)));
+  const auto improved = SMGD::isotropic_simplification(
+    m, out, P::evolution_mode(P::number_of_vertices(400), SMGD::Evolution_mode::IMPROVED).number_of_iterations(std::size_t(12)));
+  for(const auto* r : {&paper, &improved}) {
+    const auto& d = r->max_relative_deviation;
+    ASSERT_GE(d.size(), 2u);
+    EXPECT_LE(d.back() - d.front(), 0.) << "the largest deviation grew over the run";
+    EXPECT_LT(r->mean_relative_deviation.back(), 0.8 * r->mean_relative_deviation.front());
+  }
+  EXPECT_LT(improved.mean_relative_deviation.back(), paper.mean_relative_deviation.back() * 1.05);
+  // independent moves: fewer samples move per iteration, and the moves die out
+  EXPECT_LT(improved.moved_samples.back(), paper.moved_samples.back());
+}
+
+// ------------------------------------------------------------------ interface
+
+struct Stop_after
+{
+  std::size_t calls = 0, stop_at = 2;
+  std::vector<std::size_t> seen;
+  bool iteration_done(const SMGD::Isotropic_simplification_result& r)
+  {
+    ++calls;
+    seen.push_back(r.iterations);
+    return r.iterations < stop_at;
+  }
+};
+
+TEST(Interface, the_visitor_sees_every_iteration_and_can_stop)
+{
+  const Mesh& m = cached_mesh("elephant");
+  Mesh out;
+  Stop_after v;
+  const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(200).visitor(std::ref(v)));
+  EXPECT_EQ(v.seen, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(r.iterations, 2u);
+  EXPECT_TRUE(r.valid);
+  EXPECT_GE(num_vertices(out), 200u);
+}
+
+// the same file read as a Polyhedron_3 (same vertex order) gives the same samples and output
+TEST(Interface, polyhedron_input_gives_the_surface_mesh_output)
+{
+  typedef CGAL::Polyhedron_3<K> Polyhedron;
+  const Mesh& m = cached_mesh("handle");
+  const Polyhedron poly = smgd_support::load_mesh<Polyhedron>("handle");
+  auto sorted_points = [](const Mesh& out) {
+    std::vector<Point> p;
+    for(auto v : vertices(out)) p.push_back(out.point(v));
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  for(std::size_t relax : {std::size_t(0), std::size_t(3)}) {
+    Mesh a, b;
+    const auto ra = SMGD::isotropic_simplification(m, a, P::number_of_vertices(100).number_of_relaxation_steps(relax));
+    const auto rb = SMGD::isotropic_simplification(poly, b, P::number_of_vertices(100).number_of_relaxation_steps(relax));
+    EXPECT_EQ(ra.iterations, rb.iterations);
+    EXPECT_EQ(ra.moved_samples, rb.moved_samples);
+    EXPECT_EQ(num_faces(a), num_faces(b));
+    EXPECT_TRUE(sorted_points(a) == sorted_points(b)) << relax << " relaxation steps";
+  }
+}
+
+TEST(Interface, bad_input_is_refused_with_a_message)
+{
+  const Mesh& m = cached_mesh("handle");
+  Mesh out;
+  auto message_of = [&](const std::function<void()>& f) {
+    try { f(); } catch(const std::invalid_argument& e) { return std::string(e.what()); }
+    return std::string("no exception");
+  };
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(m, out, P::number_of_vertices(0)); })
+              .find("number of vertices"), std::string::npos);
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(m, out, P::number_of_vertices(num_vertices(m) + 1)); })
+              .find("number of vertices"), std::string::npos);
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(m, out, P::tolerance(P::number_of_vertices(50), -1.)); })
+              .find("tolerance"), std::string::npos);
+  const std::vector<vertex_descriptor> none;
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(m, out, P::initial_samples(none)); })
+              .find("empty"), std::string::npos);
+  Mesh quad;
+  auto v0 = quad.add_vertex(Point(0, 0, 0)), v1 = quad.add_vertex(Point(1, 0, 0));
+  auto v2 = quad.add_vertex(Point(1, 1, 0)), v3 = quad.add_vertex(Point(0, 1, 0));
+  quad.add_face(v0, v1, v2, v3);
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(quad, out, P::number_of_vertices(2)); })
+              .find("triangle"), std::string::npos);
+  Mesh empty;
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(empty, out); }).find("no face"), std::string::npos);
+}
+
+// the output optimisation (flips and relaxation) keeps the topology and improves the shapes
+TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
+{
+  const Mesh& m = cached_mesh("elephant");
+  auto quality = [](const Mesh& out) {
+    double qmin = 1, qsum = 0;
+    for(auto f : faces(out)) {
+      auto h = halfedge(f, out);
+      const Point &a = out.point(source(h, out)), &b = out.point(target(h, out)), &c = out.point(target(next(h, out), out));
+      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
+                   lc = std::sqrt(CGAL::squared_distance(a, b));
+      const double s = (la + lb + lc) / 2, area = std::sqrt(std::max(0., s * (s - la) * (s - lb) * (s - lc)));
+      const double q = 2 * std::sqrt(3.) * (area / s) / std::max({la, lb, lc});
+      qmin = std::min(qmin, q);
+      qsum += q;
+    }
+    return std::make_pair(qmin, qsum / double(num_faces(out)));
+  };
+  Mesh raw, optimised;
+  SMGD::isotropic_simplification(m, raw, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
+  const auto r = SMGD::isotropic_simplification(m, optimised, P::number_of_vertices(400));
+  EXPECT_GT(r.flips, 0u);
+  EXPECT_EQ(num_vertices(raw), num_vertices(optimised));
+  EXPECT_EQ(component_topology(optimised), component_topology(m));
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(optimised));
+  const auto q0 = quality(raw), q1 = quality(optimised);
+  EXPECT_GT(q1.second, q0.second);
+  EXPECT_GT(q1.first, q0.first);
+}
+
+} // namespace
