@@ -63,8 +63,10 @@ struct Isotropic_simplification_result
   bool valid = false;
   /// `true` if the visitor stopped the evolution
   bool cancelled = false;
-  /// the number of bounded exact propagations run for the candidates, and of those reused
-  std::size_t propagations = 0, reused_propagations = 0;
+  /// the number of bounded exact propagations run for the candidates' distances
+  std::size_t propagations = 0;
+  /// the number of such propagations kept from the previous iteration instead of run again
+  std::size_t reused_propagations = 0;
   /// the number of edge flips of the output optimisation (`number_of_relaxation_steps`)
   std::size_t flips = 0;
   /// seconds spent choosing the initial samples
