@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 #include <utility>
@@ -71,6 +72,27 @@ class Xin_Wang_propagation
   static constexpr Index vertex_bit = Index(1) << 31;
 
   struct Face_source { Index face; double w[3]; Index label; };
+
+  // Windows in blocks of 4096 (256 KB): no reallocation copy and no doubling
+  // overshoot as the front grows; blocks are kept for the next run.
+  class Window_pool
+  {
+    static constexpr unsigned shift = 12;
+    static constexpr std::size_t block = std::size_t(1) << shift;
+    std::vector<std::unique_ptr<Window[]> > m_blocks;
+    std::size_t m_size = 0;
+  public:
+    Window& operator[](Index i) { return m_blocks[i >> shift][i & (block - 1)]; }
+    const Window& operator[](Index i) const { return m_blocks[i >> shift][i & (block - 1)]; }
+    std::size_t size() const { return m_size; }
+    void clear() { m_size = 0; }
+    void push_back(const Window& w)
+    {
+      if(m_size == m_blocks.size() * block) m_blocks.emplace_back(new Window[block]);
+      (*this)[Index(m_size)] = w;
+      ++m_size;
+    }
+  };
 
 public:
   /// ICH: one queue entry per window, in order of the window's smallest
@@ -339,7 +361,11 @@ private:
   void run_buckets(Target_tracker& targets, double& stop_key)
   {
     for(m_bucket_current = 0; m_bucket_current < m_buckets.size(); ) {
-      if(m_buckets[m_bucket_current].empty()) { ++m_bucket_current; continue; }
+      if(m_buckets[m_bucket_current].empty()) {
+        std::vector<Event>().swap(m_buckets[m_bucket_current]);  // done: give its memory back
+        ++m_bucket_current;
+        continue;
+      }
       const double lower = double(m_bucket_current) * m_bucket_width;
       if(lower > m_max_distance) { stop_key = m_max_distance; return; }
       if(!targets.empty() && targets.all_final(lower, m_dist, m_touched_vertices.size())) { stop_key = lower; return; }
@@ -1115,7 +1141,7 @@ private:
   // to 25% of the windows but cost more than it saved; it was taken out.)
   int m_offer_filter = 1;
 
-  std::vector<Window> m_windows;
+  Window_pool m_windows;
   std::vector<Index> m_free;
   std::vector<Index> m_kept;
   std::vector<Index> m_vertex_parent;
