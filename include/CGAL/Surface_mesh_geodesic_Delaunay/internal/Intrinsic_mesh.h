@@ -134,8 +134,20 @@ public:
   Index apex(Index h) const { return m_he[prev(h)].source; }
   Index opposite(Index h) const { return m_he[h].opposite; }
   double length(Index h) const { return m_he[h].length; }
-  double apex_x(Index h) const { return m_he[h].apex_x; }
-  double apex_y(Index h) const { return m_he[h].apex_y; }
+  /// the apex of `h`'s face in `h`'s frame, computed from the face's three
+  /// lengths (not stored: 16-byte halfedge records, one cache line per face)
+  void apex_frame(Index h, double& x, double& y) const
+  {
+    const double a = m_he[h].length;         // base
+    const double b = m_he[prev(h)].length;   // apex -> source(h)
+    const double c = m_he[next(h)].length;   // target(h) -> apex
+    if(!(a > 0)) { x = 0; y = 0; return; }
+    x = (a * a + b * b - c * c) / (2 * a);
+    const double y2 = b * b - x * x;
+    y = y2 > 0 ? std::sqrt(y2) : 0.;
+  }
+  double apex_x(Index h) const { double x, y; apex_frame(h, x, y); return x; }
+  double apex_y(Index h) const { double x, y; apex_frame(h, x, y); return y; }
   /// true if face `f` has a (numerically) zero-length edge or breaks the
   /// triangle inequality: windows never cross it, its vertices are saddles.
   bool is_degenerate_face(Index f) const { return m_degenerate_face[f] != 0; }
@@ -158,7 +170,7 @@ public:
   const Index* outgoing_begin(Index v) const { return m_out.data() + m_out_begin[v]; }
   const Index* outgoing_end(Index v) const { return m_out.data() + m_out_begin[v + 1]; }
 
-  /// hint to the processor that halfedge `h`'s record will be read soon
+  /// hint to the processor that the records of `h`'s face will be read soon
   /// (always inlined: GCC drops calls to a function that only prefetches)
 #if defined(__GNUC__) || defined(__clang__)
   __attribute__((always_inline))
@@ -166,7 +178,10 @@ public:
   inline void prefetch(Index h) const
   {
 #if defined(__GNUC__) || defined(__clang__)
-    __builtin_prefetch(m_he.data() + h);
+    // the whole face (48 bytes, maybe on two cache lines): frames need its three lengths
+    const Index f0 = 3 * face(h);
+    __builtin_prefetch(m_he.data() + f0);
+    __builtin_prefetch(m_he.data() + f0 + 2);
 #else
     (void)h;
 #endif
@@ -238,16 +253,6 @@ private:
       const bool degenerate = !(lmin > 1e-12 * lmax) || lmax > (l[0] + l[1] + l[2] - lmax) * (1 + 1e-12);
       m_degenerate_face[f] = degenerate ? 1 : 0;
       for(int i = 0; i < 3; ++i) {
-        const double a = l[i];             // base
-        const double b = l[(i + 2) % 3];   // apex -> source(h)
-        const double c = l[(i + 1) % 3];   // target(h) -> apex
-        if(!(a > 0)) continue;
-        const double x = (a * a + b * b - c * c) / (2 * a);
-        const double y2 = b * b - x * x;
-        r[i].apex_x = x;
-        r[i].apex_y = y2 > 0 ? std::sqrt(y2) : 0.;
-      }
-      for(int i = 0; i < 3; ++i) {
         if(r[i].opposite == null_index) {
           m_vflags[r[i].source] |= BORDER;
           m_vflags[r[(i + 1) % 3].source] |= BORDER;
@@ -293,12 +298,12 @@ private:
   }
 
   std::size_t m_nv = 0;
-  // everything per halfedge in one 32-byte record: the propagation reads a
-  // halfedge's length, frame, opposite and source together, and the three
-  // halfedges of a face are adjacent
+  // everything per halfedge in one 16-byte record: the propagation reads a
+  // halfedge's length, opposite and source together (and the face's other
+  // lengths for its frame), and the three halfedges of a face are adjacent
   struct Halfedge_record
   {
-    double length = 0, apex_x = 0, apex_y = 0;
+    double length = 0;
     Index source = null_index, opposite = null_index;
   };
   std::vector<Halfedge_record> m_he;

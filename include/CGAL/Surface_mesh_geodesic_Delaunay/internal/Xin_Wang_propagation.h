@@ -580,7 +580,9 @@ private:
   bool dominated_by_apex(const Window& w) const
   {
     const Index h = w.halfedge;
-    return dominated_by_point(w, m_mesh.apex_x(h), m_mesh.apex_y(h), m_dist[m_mesh.apex(h)]);
+    double cx, cy;
+    m_mesh.apex_frame(h, cx, cy);
+    return dominated_by_point(w, cx, cy, m_dist[m_mesh.apex(h)]);
   }
 
   // The third corner of the face behind (across the window's edge) reaches
@@ -589,7 +591,9 @@ private:
   {
     const Index o = m_mesh.opposite(w.halfedge);
     if(o == null_index) return false;
-    return dominated_by_point(w, m_mesh.length(o) - m_mesh.apex_x(o), m_mesh.apex_y(o), m_dist[m_mesh.apex(o)]);
+    double ox, oy;
+    m_mesh.apex_frame(o, ox, oy);
+    return dominated_by_point(w, m_mesh.length(o) - ox, oy, m_dist[m_mesh.apex(o)]);
   }
 
   // all vertex filters; false if the window is useless
@@ -662,7 +666,9 @@ private:
       const Index g = m_mesh.opposite(e);
       if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - m_mesh.apex_x(e), -m_mesh.apex_y(e), d, g, label, null_index, v, null_index,
+      double ex, ey;
+      m_mesh.apex_frame(e, ex, ey);
+      Window w{0., Lg, Lg - ex, -ey, d, g, label, null_index, v, null_index,
                face_holds_source(Intrinsic_mesh::face(h), null_index)};
       offer(w);
     }
@@ -781,7 +787,8 @@ private:
     else release(id);
 
     const double L = m_mesh.length(h);
-    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
+    double cx, cy;
+    m_mesh.apex_frame(h, cx, cy);
     // where the ray from the image through the apex meets the edge
     const double xs = w.sx + (cx - w.sx) * (-w.sy) / (cy - w.sy);
     bool left = xs > w.b0, right = xs < w.b1;
@@ -815,16 +822,28 @@ private:
     hs.pending_head = null_index;
     hs.pending_key = infinity;
 
-    // vertex filters with the current bounds
+    // vertex filters with the current bounds (what they read about the face
+    // ahead and the face behind, once for the batch)
+    const double L = m_mesh.length(h);
+    double cx, cy;
+    m_mesh.apex_frame(h, cx, cy);
+    const double D1 = m_dist[m_mesh.source(h)], D2 = m_dist[m_mesh.target(h)], Dc = m_dist[m_mesh.apex(h)];
+    const Index o = m_mesh.opposite(h);
+    double bx = 0, by = 0, Db = infinity;
+    if(o != null_index) {
+      m_mesh.apex_frame(o, bx, by);
+      bx = L - bx;  // length(o) = L
+      Db = m_dist[m_mesh.apex(o)];
+    }
     std::size_t n = 0;
     for(Index id : m_batch) {
-      if(prune_by_vertices(m_windows[id])) m_batch[n++] = id;
+      const Window& w = m_windows[id];
+      if(survives_edge_ends(w, L, D1, D2) && !dominated_by_point(w, cx, cy, Dc) && !dominated_by_point(w, bx, by, Db))
+        m_batch[n++] = id;
       else release(id);
     }
     m_batch.resize(n);
 
-    const double L = m_mesh.length(h);
-    const double cx = m_mesh.apex_x(h), cy = m_mesh.apex_y(h);
     // one angle, one split, over the batch: the window reaching the apex first
     // (if clearly better than any earlier one) may split, the others keep the
     // child on their side of the winner's ray (Chen-Han).
