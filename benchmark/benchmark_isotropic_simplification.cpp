@@ -3,16 +3,18 @@
 //
 // Isotropic simplification by evolving the geodesic Delaunay triangulation (issue 5), two tables:
 //
-//   benchmark_isotropic_simplification [--large] [--table-a | --table-b] [--threads T]
-//                                      [--iterations K] [--remeshing-iterations K]
+//   benchmark_isotropic_simplification [--large | --large-only] [--table-a | --table-b]
+//                                      [--paper-mode-only] [--threads T] [--iterations K]
+//                                      [--remeshing-iterations K]
 //   benchmark_isotropic_simplification --hausdorff-study
 //
 // (a) The paper's Table I on this machine: armadillo (26K) with 600 samples, refined_elephant
 //     (44K) with 1,800, armadillo after one Loop subdivision (104K) with 2,500; --large adds
-//     refined_elephant after two Loop subdivisions (711K) with 10,000, 5,000 and 2,800.  Ours in
+//     refined_elephant after two Loop subdivisions (711K) with 10,000, 5,000 and 2,800
+//     (--large-only: those rows alone, table (a) only).  Ours in
 //     the paper's mode (Evolution_mode::PAPER) and in the default mode, iterations until our
 //     stopping rule (the library's default tolerance and iteration cap, or a cap of K with
-//     --iterations), T threads (default 2).
+//     --iterations), T threads (default 2); --paper-mode-only leaves out the default mode.
 //     Each of our rows is printed beside the row of the paper's Table I nearest in size and
 //     sample count (smallest |log(V/Vp)| + |log(S/Sp)|), with the ratio paper / ours of the time
 //     per iteration (the paper: one Xeon 2.66 GHz workstation, 2012).
@@ -185,11 +187,13 @@ const Paper_row& nearest_paper_row(double vertices, double samples)
   return *best;
 }
 
-void table_a(bool large, int threads, std::size_t iterations, std::size_t repeats)
+void table_a(bool large, bool large_only, const std::vector<SMGD::Evolution_mode>& modes, int threads,
+             std::size_t iterations, std::size_t repeats)
 {
   struct Row { std::string mesh; int loop; std::vector<std::size_t> samples; };
   std::vector<Row> rows = {{"armadillo", 0, {600}}, {"refined_elephant", 0, {1800}}, {"armadillo", 1, {2500}}};
-  if(large) rows.push_back(Row{"refined_elephant", 2, {10000, 5000, 2800}});
+  if(large_only) rows.clear();
+  if(large || large_only) rows.push_back(Row{"refined_elephant", 2, {10000, 5000, 2800}});
 
   smgd_bench::Table table({"input", "mode", "vertices", "samples", "iterations", "time/iteration", "total time",
                            "max rel dev (start -> end)", "paper row", "paper iterations", "paper time/iteration",
@@ -202,7 +206,7 @@ void table_a(bool large, int threads, std::size_t iterations, std::size_t repeat
       continue;
     }
     for(std::size_t n : row.samples)
-      for(SMGD::Evolution_mode mode : {SMGD::Evolution_mode::PAPER, SMGD::Evolution_mode::DEFAULT}) {
+      for(SMGD::Evolution_mode mode : modes) {
         const Our_run run = run_ours(mesh, n, mode, threads, iterations, repeats);
         const SMGD::Isotropic_simplification_result& r = run.result;
         const double per_iteration =
@@ -475,13 +479,16 @@ void hausdorff_study()
 
 int main(int argc, char** argv)
 {
-  bool large = false, run_a = true, run_b = true;
+  bool large = false, large_only = false, run_a = true, run_b = true;
+  std::vector<SMGD::Evolution_mode> modes = {SMGD::Evolution_mode::PAPER, SMGD::Evolution_mode::DEFAULT};
   int threads = 2;
   unsigned remeshing_iterations = 5;
   std::size_t iterations = 0;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--large") large = true;
+    else if(a == "--large-only") large_only = true, run_b = false;
+    else if(a == "--paper-mode-only") modes = {SMGD::Evolution_mode::PAPER};
     else if(a == "--hausdorff-study") { hausdorff_study(); return EXIT_SUCCESS; }
     else if(a == "--table-a") run_b = false;
     else if(a == "--table-b") run_a = false;
@@ -489,13 +496,14 @@ int main(int argc, char** argv)
     else if(a == "--threads" && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
     else if(a == "--remeshing-iterations" && i + 1 < argc) remeshing_iterations = unsigned(std::max(1, std::atoi(argv[++i])));
     else {
-      std::cerr << "usage: benchmark_isotropic_simplification [--large] [--table-a | --table-b] [--threads T]"
-                   " [--iterations K] [--remeshing-iterations K]\n";
+      std::cerr << "usage: benchmark_isotropic_simplification [--large | --large-only] [--table-a | --table-b]"
+                   " [--paper-mode-only] [--threads T] [--iterations K] [--remeshing-iterations K]\n"
+                   "       benchmark_isotropic_simplification --hausdorff-study\n";
       return EXIT_FAILURE;
     }
   }
   const std::size_t repeats = smgd_bench::repeats_from_environment(3);
-  if(run_a) table_a(large, threads, iterations, repeats);
+  if(run_a) table_a(large, large_only, modes, threads, iterations, repeats);
   if(run_b) table_b(threads, repeats, remeshing_iterations);
   return EXIT_SUCCESS;
 }

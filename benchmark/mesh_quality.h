@@ -36,15 +36,19 @@
 // fixed number of points uniformly at random on its faces (area-weighted; default 200,000)
 // and on its edges (length-weighted; default 50,000), with a fixed seed, so that the value
 // does not depend on the meshes' resolutions.  The approximation is from below (a maximum over
-// samples).  Measured on bunny00, armadillo and refined_elephant simplified to 2,000 and 5,000
-// vertices: going from 200,000 to 800,000 face points changes the value by under 1 % of
-// itself (well within 2 significant digits); see benchmark/README.md.
+// samples).  Measured (`benchmark_isotropic_simplification --hausdorff-study`) on bunny00,
+// armadillo and refined_elephant simplified to 2,000 and 5,000 vertices, from 25,000 to 800,000
+// face points and two seeds: the value moves by at most 4 % of itself (bunny00 -> 5,000,
+// isotropic remeshing 0.925-0.961 %), so two significant digits, the second within +-2; after an
+// edge collapse it does not move at all (the farthest point is an input vertex, always sampled).
+// 200,000 face points cost 1-3 s per symmetric distance on these meshes.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -209,6 +213,9 @@ inline double symmetric_Hausdorff_distance(const Quality_mesh& a, const Quality_
                                            const Hausdorff_sampling& sampling = Hausdorff_sampling())
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
+  // CGAL 5.5 draws the points on *edges* from CGAL::get_default_random() (random_seed only
+  // seeds the points on faces): reseed it, so that the value is the same on every call
+  CGAL::get_default_random() = CGAL::Random(sampling.random_seed);
   return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
     a, b,
     CGAL::parameters::number_of_points_on_faces(sampling.points_on_faces)
