@@ -5,8 +5,13 @@
 // Delaunay triangulation of N samples (Xin et al. 2011) and writes its straight-edge version.
 //
 //   isotropic_simplification INPUT OUTPUT --vertices N [--iterations K] [--tolerance T]
-//                            [--seed S] [--threads T] [--mode paper|improved] [--quiet]
+//                            [--seed S] [--threads T] [--mode paper|improved]
+//                            [--sampling farthest|random] [--relaxation-steps K] [--quiet]
 //
+// --mode: the evolution rule (default improved; paper = the rule of the paper as stated).
+// --sampling: the initial samples (default farthest: farthest points along mesh edges).
+// --relaxation-steps: rounds of output optimisation, flips and projected relaxation (default 3,
+// 0 with --mode paper).
 // OUTPUT: any format CGAL writes, by extension (.off .ply .obj .stl), written atomically
 // (temporary file, then rename) and never over INPUT.  Progress on stderr, one line per
 // iteration (unless --quiet); a summary on stdout as key=value pairs.  Errors: one line on
@@ -42,7 +47,7 @@ using smgd_cli::parse_unsigned;
 
 const char* const usage =
   "usage: isotropic_simplification INPUT OUTPUT --vertices N [--iterations K] [--tolerance T] [--seed S] "
-  "[--threads T] [--mode paper|improved] [--quiet]";
+  "[--threads T] [--mode paper|improved] [--sampling farthest|random] [--relaxation-steps K] [--quiet]";
 
 // one line per iteration on stderr
 struct Progress
@@ -77,10 +82,11 @@ int main(int argc, char** argv)
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
     std::vector<std::string> positional;
-    long long vertices = -1, iterations = -1, seed = 0, threads = -1;
+    long long vertices = -1, iterations = -1, seed = 0, threads = -1, relaxation_steps = -1;
     double tolerance = 0;
     bool quiet = false;
     SMGD::Evolution_mode mode = SMGD::Evolution_mode::DEFAULT;
+    SMGD::Sampling_strategy sampling = SMGD::Sampling_strategy::FARTHEST_POINT;
     for(std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
       auto value = [&]() -> const std::string& {
@@ -108,6 +114,13 @@ int main(int argc, char** argv)
         else if(m == "improved") mode = SMGD::Evolution_mode::IMPROVED;
         else throw Usage_error("--mode: expected paper or improved, got '" + m + "'");
       }
+      else if(a == "--sampling") {
+        const std::string& m = value();
+        if(m == "random") sampling = SMGD::Sampling_strategy::RANDOM;
+        else if(m == "farthest") sampling = SMGD::Sampling_strategy::FARTHEST_POINT;
+        else throw Usage_error("--sampling: expected random or farthest, got '" + m + "'");
+      }
+      else if(a == "--relaxation-steps") relaxation_steps = (long long)parse_unsigned(value(), "--relaxation-steps");
       else if(a == "--quiet") quiet = true;
       else if(a == "--help" || a == "-h") { std::cout << usage << "\n"; return 0; }
       else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
@@ -140,9 +153,12 @@ int main(int argc, char** argv)
     Mesh out;
     // our tags are free functions that append to a pack; CGAL's own tags chain as members
     namespace P = SMGD::parameters;
-    auto np = P::tolerance(P::evolution_mode(P::number_of_vertices(std::size_t(vertices)), mode), tolerance)
+    auto np = P::sampling_strategy(
+                P::tolerance(P::evolution_mode(P::number_of_vertices(std::size_t(vertices)), mode), tolerance), sampling)
                 .random_seed((unsigned int)seed)
-                .visitor(std::ref(progress));
+                .visitor(std::ref(progress))
+                .number_of_relaxation_steps(relaxation_steps >= 0 ? std::size_t(relaxation_steps)
+                                            : std::size_t(mode == SMGD::Evolution_mode::PAPER ? 0 : 3));
     SMGD::Isotropic_simplification_result r;
     if(iterations >= 0 && threads > 0)
       r = SMGD::isotropic_simplification(
@@ -159,13 +175,16 @@ int main(int argc, char** argv)
     smgd_cli::write_atomically(output, [&](const std::string& tmp) {
       return CGAL::IO::write_polygon_mesh(tmp, out, CGAL::parameters::stream_precision(17));
     });
-    std::printf("vertices=%zu faces=%zu iterations=%zu max_deviation=%.6g mean_deviation=%.6g "
-                "samples_added_by_repair=%zu valid=%d time_s=%.6g labelling_s=%.4g candidates_s=%.4g "
-                "propagations=%zu reused=%zu\n",
-                std::size_t(num_vertices(out)), std::size_t(num_faces(out)), r.iterations,
-                r.max_relative_deviation.back(), r.mean_relative_deviation.back(), r.samples_added_by_repair,
-                int(r.valid), r.seconds_total, r.seconds_labelling, r.seconds_candidates, r.propagations,
-                r.reused_propagations);
+    std::printf("vertices=%zu faces=%zu iterations=%zu output_iteration=%zu max_deviation=%.6g mean_deviation=%.6g "
+                "samples_added_by_repair=%zu valid=%d time_s=%.4g sampling_s=%.4g initial_s=%.4g "
+                "labelling_s=%.4g candidates_s=%.4g repair_s=%.4g extraction_s=%.4g relaxation_s=%.4g "
+                "propagations=%zu reused=%zu flips=%zu\n",
+                std::size_t(num_vertices(out)), std::size_t(num_faces(out)), r.iterations, r.output_iteration,
+                r.max_relative_deviation[r.output_iteration], r.mean_relative_deviation[r.output_iteration],
+                r.samples_added_by_repair,
+                int(r.valid), r.seconds_total, r.seconds_sampling, r.seconds_initial_triangulation,
+                r.seconds_labelling, r.seconds_candidates, r.seconds_repair, r.seconds_extraction,
+                r.seconds_relaxation, r.propagations, r.reused_propagations, r.flips);
     return 0;
   } catch(const Usage_error& e) {
     std::cerr << "isotropic_simplification: " << e.what() << " (" << usage << ")\n";

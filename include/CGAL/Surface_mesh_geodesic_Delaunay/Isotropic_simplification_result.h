@@ -52,10 +52,17 @@ struct Isotropic_simplification_result
   std::vector<double> max_relative_deviation;
   /// the mean deviation of the samples, indexed as `max_relative_deviation`
   std::vector<double> mean_relative_deviation;
+  /// the iteration whose samples are output, before the border and repair steps below: with
+  /// `Evolution_mode::IMPROVED` the one of smallest largest deviation (the later on ties; 0 is
+  /// the initial samples), with `Evolution_mode::PAPER` the last one
+  std::size_t output_iteration = 0;
   /// the number of samples that moved in each iteration (entry `i - 1` for iteration `i`)
   std::vector<std::size_t> moved_samples;
   /// the number of samples the evolution started from
   std::size_t initial_samples = 0;
+  /// the number of interior samples moved onto the border after the evolution, because their
+  /// cells reached it (the output's border vertices are then all on the input's border)
+  std::size_t samples_moved_to_the_border = 0;
   /// the number of samples inserted by the repair of the Delaunay triangulation
   std::size_t samples_added_by_repair = 0;
   /// `true` if the output is the dual of a valid geodesic Voronoi diagram (closed-ball property,

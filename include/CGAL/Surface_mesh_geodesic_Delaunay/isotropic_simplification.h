@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Edge_farthest_point_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Sample_evolution.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -53,7 +55,9 @@ enum class Sampling_strategy {
   /// vertices drawn at random with probabilities proportional to their areas (seeded), after a
   /// few vertices evenly spaced along every border loop
   RANDOM,
-  /// geodesic farthest-point sampling, after the same border vertices (slower, more even start)
+  /// the default: farthest-point sampling with distances along mesh edges, after the same border
+  /// vertices (the first one at random when there is no border): an even start, so fewer
+  /// iterations; only the start, the evolution uses exact distances
   FARTHEST_POINT
 };
 
@@ -78,26 +82,33 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0)
 }
 
 // 1-rings of the mesh in the order of the vertex index map, with border edge flags
-template <class TriangleMesh, class VertexIndexMap>
-Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t nv)
+template <class TriangleMesh, class VertexIndexMap, class Vpm, class GT>
+Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t nv,
+                                const Vpm& vpm, const GT& gt)
 {
   Vertex_rings r;
   r.begin.assign(nv + 1, 0);
   r.border_vertex.assign(nv, 0);
-  std::vector<std::vector<std::pair<Index, char> > > rings(nv);
+  auto sq = gt.compute_squared_distance_3_object();
+  std::vector<std::vector<std::pair<Index, std::pair<char, double> > > > rings(nv);
   for(auto v : vertices(tm)) {
     const std::size_t i = std::size_t(get(vim, v));
     if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
     for(auto h : CGAL::halfedges_around_target(v, tm)) {
       const bool border = CGAL::is_border_edge(h, tm);
       if(border) r.border_vertex[i] = 1;
-      rings[i].emplace_back(Index(get(vim, source(h, tm))), char(border));
+      const double l = std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, v))));
+      rings[i].emplace_back(Index(get(vim, source(h, tm))), std::make_pair(char(border), l));
     }
   }
   for(std::size_t i = 0; i < nv; ++i) {
     std::sort(rings[i].begin(), rings[i].end());
     r.begin[i + 1] = r.begin[i] + rings[i].size();
-    for(const auto& e : rings[i]) { r.ring.push_back(e.first); r.border_edge.push_back(e.second); }
+    for(const auto& e : rings[i]) {
+      r.ring.push_back(e.first);
+      r.border_edge.push_back(e.second.first);
+      r.length.push_back(e.second.second);
+    }
   }
   return r;
 }
@@ -222,7 +233,7 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *   \cgalParamNBegin{sampling_strategy}
  *     \cgalParamDescription{how the initial samples are chosen when none are given}
  *     \cgalParamType{`Sampling_strategy`}
- *     \cgalParamDefault{`Sampling_strategy::RANDOM`}
+ *     \cgalParamDefault{`Sampling_strategy::FARTHEST_POINT`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
  *     \cgalParamDescription{called after every iteration, may stop the evolution; pass
@@ -294,7 +305,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const double tolerance = choose_parameter(get_parameter(np_in, internal_np::tolerance), 0.);
   const Evolution_mode mode = choose_parameter(get_parameter(np_in, internal_np::evolution_mode), Evolution_mode::DEFAULT);
   const Sampling_strategy strategy =
-    choose_parameter(get_parameter(np_in, internal_np::sampling_strategy), Sampling_strategy::RANDOM);
+    choose_parameter(get_parameter(np_in, internal_np::sampling_strategy), Sampling_strategy::FARTHEST_POINT);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
   const unsigned default_threads = unsigned((std::max)(1, omp_get_max_threads()));
 #else
@@ -314,7 +325,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
   std::vector<vertex_descriptor> vertex_of(nv);
   for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
-  const internal::Vertex_rings rings = internal::build_vertex_rings(tm_in, vim, nv);
+  const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tm_in));
+  const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
+  const internal::Vertex_rings rings = internal::build_vertex_rings(tm_in, vim, nv, vpm, gt);
 
   // ---- initial samples
   const auto t_sampling = std::chrono::steady_clock::now();
@@ -335,9 +349,6 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
         throw std::invalid_argument("isotropic simplification: the number of vertices must be in [1, " +
                                     std::to_string(nv) + "], got " + std::to_string(wanted));
       // border loops first: vertices about one output edge apart, at least three a loop
-      const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
-                                       get_const_property_map(CGAL::vertex_point, tm_in));
-      const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
       double area = 0;
       for(auto f : faces(tm_in)) {
         const auto h = halfedge(f, tm_in);
@@ -354,11 +365,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
         for(std::size_t q = 0; q < k && samples.size() < wanted; ++q) take(loops[l][(q * n) / k]);
       }
       if(strategy == Sampling_strategy::FARTHEST_POINT) {
-        std::vector<vertex_descriptor> initial;
-        for(internal::Index i : samples) initial.push_back(vertex_of[i]);
-        std::vector<vertex_descriptor> added;
-        farthest_point_vertex_samples(tm_in, initial, wanted, std::back_inserter(added), np_in);
-        for(vertex_descriptor v : added) take(std::size_t(get(vim, v)));
+        if(samples.empty()) {   // a first vertex at random (by area)
+          CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
+          for(vertex_descriptor v : internal::gd_random_vertices(tm_in, 1, np_in, rnd)) take(std::size_t(get(vim, v)));
+        }
+        internal::edge_farthest_point_sampling(rings.begin, rings.ring, rings.length, wanted, samples);
       } else {
         CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
         const std::size_t draws = (std::min)(nv, wanted + std::size_t(std::count(rings.border_vertex.begin(),
@@ -410,6 +421,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   internal::Sample_evolution::Step step = evaluate();
   result.seconds_initial_triangulation = internal::seconds_since(t_initial);
   bool go_on = internal::call_visitor(visitor, result);
+  // IMPROVED outputs the iterate of smallest largest deviation (ties: the later): the moves are
+  // local, so an iteration can raise the largest deviation somewhere; PAPER the last one
+  std::vector<internal::Index> best_samples = samples;
+  std::size_t best_iteration = 0;
   while(go_on && result.iterations < max_iterations && !(step.max_relative_deviation < tolerance)) {
     const auto t_iteration = std::chrono::steady_clock::now();
     const std::size_t moved = evolution.apply(samples, step, rule.independent_moves);
@@ -419,9 +434,44 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     ++result.iterations;
     result.moved_samples.push_back(moved);
     result.seconds_per_iteration.push_back(internal::seconds_since(t_iteration));
+    if(mode == Evolution_mode::PAPER || !(step.max_relative_deviation > result.max_relative_deviation[best_iteration])) {
+      best_samples = samples;
+      best_iteration = result.iterations;
+    }
     go_on = internal::call_visitor(visitor, result);
   }
   result.cancelled = !go_on;
+  result.output_iteration = best_iteration;
+  if(best_iteration != result.iterations) {
+    samples = best_samples;
+    relabel();
+  }
+
+  // An interior sample whose cell reaches the border would become a border vertex of the output
+  // off the input's border: it moves to the border vertex of its cell nearest to it (one not held).
+  if(!result.cancelled) {
+    std::vector<internal::Index> border_target(samples.size(), internal::null_index);
+    std::vector<double> best(samples.size(), std::numeric_limits<double>::infinity());
+    std::vector<char> held(nv, 0);
+    for(internal::Index v : samples) held[v] = 1;
+    for(std::size_t v = 0; v < nv; ++v) {
+      if(!rings.border_vertex[v] || held[v]) continue;
+      const std::size_t l = dt.label(vertex_of[v]);
+      if(l >= samples.size() || rings.border_vertex[samples[l]]) continue;
+      const double d = CGAL::to_double(dt.distance(vertex_of[v]));
+      if(d < best[l]) { best[l] = d; border_target[l] = internal::Index(v); }
+    }
+    std::size_t snapped = 0;
+    for(std::size_t i = 0; i < samples.size(); ++i) {
+      const internal::Index t = border_target[i];
+      if(t == internal::null_index || held[t] == 2) continue;
+      held[t] = 2;
+      samples[i] = t;
+      ++snapped;
+    }
+    if(snapped > 0) relabel();
+    result.samples_moved_to_the_border = snapped;
+  }
 
   // ---- repair and output
   const auto t_repair = std::chrono::steady_clock::now();

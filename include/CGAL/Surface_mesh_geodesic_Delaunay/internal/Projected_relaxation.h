@@ -162,15 +162,18 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
                          sq(vc - target_valence(c)) + sq(vd - target_valence(d));
       const int after = sq(va - 1 - target_valence(a)) + sq(vb - 1 - target_valence(b)) +
                         sq(vc + 1 - target_valence(c)) + sq(vd + 1 - target_valence(d));
-      if(after >= before) continue;
       const Point &pa = get(vpm, a), &pb = get(vpm, b), &pc = get(vpm, c), &pd = get(vpm, d);
+      const double worst_old = (std::min)(shape(pa, pb, pc), shape(pb, pa, pd));
+      const double worst_new = (std::min)(shape(pc, pd, pb), shape(pd, pc, pa));
+      // valence flips, and flips that save a bad triangle without hurting the valences
+      const bool valence_gain = after < before;
+      const bool shape_gain = after == before && worst_old < 0.5 && worst_new > worst_old + 0.05;
+      if(!valence_gain && !shape_gain) continue;
       // old faces: (a, b, c) and (b, a, d); new faces: (c, d, b)... in the orientation of the old
       const Vector n_old = cross(pb - pa, pc - pa) + cross(pa - pb, pd - pb);
       const Vector n1 = cross(pd - pc, pb - pc), n2 = cross(pc - pd, pa - pd);
       if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
       // the relaxation that follows restores most shapes, but not a triangle made much worse
-      const double worst_old = (std::min)(shape(pa, pb, pc), shape(pb, pa, pd));
-      const double worst_new = (std::min)(shape(pc, pd, pb), shape(pd, pc, pa));
       if(worst_new < worst_old && worst_new < 0.4) continue;
       CGAL::Euler::flip_edge(h, out);
       ++this_sweep;

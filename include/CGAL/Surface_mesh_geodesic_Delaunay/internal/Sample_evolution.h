@@ -38,6 +38,7 @@ struct Vertex_rings
   std::vector<std::size_t> begin;   // size nv + 1
   std::vector<Index> ring;
   std::vector<char> border_edge;    // per ring entry
+  std::vector<double> length;       // per ring entry: the edge's length
   std::vector<char> border_vertex;  // per vertex
 
   std::size_t number_of_vertices() const { return begin.empty() ? 0 : begin.size() - 1; }
@@ -111,7 +112,18 @@ public:
     step.mean_edge_length = count_lengths ? sum_lengths / double(count_lengths) : 0.;
     const double target = step.mean_edge_length;
 
+    // every sample's relative deviation at its current position
     const long long mm = static_cast<long long>(m);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 64) num_threads(m_threads)
+#endif
+    for(long long ii = 0; ii < mm; ++ii) {
+      const std::size_t i = std::size_t(ii);
+      std::vector<double> values;
+      for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) values.push_back(lookup(m_nbr[k], samples[i]));
+      step.relative_deviation[i] = relative_deviation(values);
+    }
+
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
 #pragma omp parallel for schedule(dynamic, 16) num_threads(m_threads)
 #endif
@@ -137,10 +149,7 @@ public:
         for(double v : values) var += (v - mean) * (v - mean);
         var /= double(values.size());
         const double score = var + rule.length_pull * (mean - target) * (mean - target);
-        if(c == samples[i]) {
-          current = score;
-          step.relative_deviation[i] = mean > 0 ? std::sqrt(var) / mean : 0.;
-        }
+        if(c == samples[i]) current = score;
         // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
         if(score < best) { best = score; best_c = c; }
       }
@@ -201,6 +210,20 @@ public:
   }
 
 private:
+  // standard deviation over mean (0 for fewer than two values; +infinity if one is unknown)
+  static double relative_deviation(const std::vector<double>& values)
+  {
+    if(values.size() < 2) return 0.;
+    double mean = 0;
+    for(double v : values) mean += v;
+    mean /= double(values.size());
+    if(!std::isfinite(mean)) return std::numeric_limits<double>::infinity();
+    double var = 0;
+    for(double v : values) var += (v - mean) * (v - mean);
+    var /= double(values.size());
+    return mean > 0 ? std::sqrt(var) / mean : 0.;
+  }
+
   struct Cached_run
   {
     Index source = null_index;
@@ -287,7 +310,12 @@ private:
   {
     const std::size_t m = samples.size();
     if(m_cache.size() != m) m_cache.assign(m, Cached_run());
-    while(m_engines.size() < m_threads) m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
+    while(m_engines.size() < m_threads) {
+      m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
+      // small runs stop at the first bucket past their targets: finer buckets overshoot less
+      // (bunny00, 2000 samples: 0.80 -> 0.72 ms a run)
+      m_engines.back()->set_bucket_width_factor(0.5);
+    }
     std::vector<char> ran(m, 0);
     const long long mm = static_cast<long long>(m);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
