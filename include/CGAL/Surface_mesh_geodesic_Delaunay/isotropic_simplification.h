@@ -491,7 +491,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
                                      get_const_property_map(CGAL::vertex_point, tm_in));
     internal::Projected_relaxation<TriangleMesh, Vpm, Gt> relaxation(tm_in, vpm);
     for(std::size_t k = 0; k < relaxation_steps; ++k) {
-      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt());
+      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt(), [&relaxation](const typename Gt::Point_3& p) {
+        return relaxation.squared_distance_to_input(p);
+      });
       relaxation.step(tm_out, out_vpm);
     }
   }

@@ -23,6 +23,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <vector>
 
@@ -50,8 +51,8 @@ class Projected_relaxation
   typedef typename Kernel::Vector_3 Vector;
 
 public:
-  Projected_relaxation(const TriangleMesh& tm_in, const InputVpm& vpm_in)
-    : m_tree(faces(tm_in).first, faces(tm_in).second, tm_in, vpm_in)
+  Projected_relaxation(const TriangleMesh& tm_in, const InputVpm& vpm_in, double fidelity = 0.1)
+    : m_tree(faces(tm_in).first, faces(tm_in).second, tm_in, vpm_in), m_fidelity(fidelity)
   {
     m_tree.accelerate_distance_queries();
   }
@@ -99,8 +100,19 @@ public:
         ++degree;
       }
       if(!ok || degree == 0) continue;
-      if(CGAL::to_double(CGAL::squared_distance(old, moved)) > CGAL::square(0.5 * edge_sum / double(degree))) continue;
+      const double mean_edge = edge_sum / double(degree);
+      if(CGAL::to_double(CGAL::squared_distance(old, moved)) > CGAL::square(0.5 * mean_edge)) continue;
       if(after < before && after < 0.5) continue;
+      // fidelity: the old position is a point of the input (a sample, or projected); the new
+      // star must pass within `m_fidelity` mean edges of it (default 0.1), else the move cuts a tip or
+      // a ridge off (measured: without this, one step raises the Hausdorff distance of bunny00
+      // -> 2,000 from 1.0 % to 1.8 % of the diagonal)
+      double gap = std::numeric_limits<double>::infinity();
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        const typename Kernel::Triangle_3 t(get(vpm_out, source(h, out)), moved, get(vpm_out, target(next(h, out), out)));
+        gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, t)));
+      }
+      if(gap > CGAL::square(m_fidelity * mean_edge)) continue;
       put(vpm_out, v, moved);
     }
   }
@@ -114,8 +126,11 @@ public:
     return l > 0 ? 2 * std::sqrt(3.) * std::sqrt(CGAL::to_double(n.squared_length())) / l : 0.;
   }
 
+  double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
+
 private:
   Tree m_tree;
+  double m_fidelity;
 };
 
 /*
@@ -123,12 +138,14 @@ private:
  * ab with opposite corners c, d is flipped to cd when that lowers the sum of the squared
  * valence excesses of a, b, c, d, when cd is not already an edge (the topology stays), and
  * when the two new triangles face the way the old ones did and, if worse than the old ones,
- * still have a shape above 0.4.  Sweeps the edges in order until none flips (at most
+ * still have a shape above 0.4, and when the new edge's midpoint is no farther from the input
+ * than the old one's (up to 1 % of the edge).  Sweeps the edges in order until none flips (at most
  * `max_sweeps`).
  * Returns the number of flips.
  */
-template <class PolygonMesh, class OutputVpm, class Kernel>
-std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&)
+template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
+std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
+                          const SquaredDistanceToInput& squared_distance_to_input)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -175,6 +192,11 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
       // the relaxation that follows restores most shapes, but not a triangle made much worse
       if(worst_new < worst_old && worst_new < 0.4) continue;
+      // fidelity: the new edge must stay as close to the input as the old one (up to 1 % of its
+      // length), else a flip across a crease or a concave fold cuts the shape
+      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
+      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
+      if(new_gap > (std::max)(old_gap, 1e-4 * CGAL::to_double(CGAL::squared_distance(pc, pd)))) continue;
       CGAL::Euler::flip_edge(h, out);
       ++this_sweep;
     }
