@@ -216,7 +216,7 @@ void table_a(bool large, bool large_only, const std::vector<SMGD::Evolution_mode
                 double(r.seconds_per_iteration.size());
         std::string deviation = "n/a";
         if(!r.max_relative_deviation.empty())
-          deviation = fixed(r.max_relative_deviation.front(), 3) + " -> " + fixed(r.max_relative_deviation.back(), 3);
+          deviation = fixed(r.max_relative_deviation.front(), 3) + " -> " + fixed(r.max_relative_deviation[r.output_iteration], 3);
         const Paper_row& p = nearest_paper_row(double(num_vertices(mesh)), double(n));
         std::ostringstream paper_label;
         paper_label << p.model << " " << with_thousands(std::size_t(p.vertices)) << "/"
@@ -373,7 +373,7 @@ void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations)
       std::ostringstream note;
       note << run.result.iterations << " it, +" << run.result.samples_added_by_repair << " by repair";
       if(!run.result.max_relative_deviation.empty())
-        note << ", max dev " << fixed(run.result.max_relative_deviation.back(), 3);
+        note << ", max dev " << fixed(run.result.max_relative_deviation[run.result.output_iteration], 3);
       if(!run.result.valid) note << ", INVALID";
       table.add_row(quality_cells(std::string("ours (") + mode_name(mode) + ")", run.output, input, run.time, -1.,
                                   note.str(), mode == SMGD::Evolution_mode::DEFAULT ? q_ours : q_paper));
