@@ -251,6 +251,10 @@ std::vector<Oracle_case> oracle_cases()
   cases.push_back(Oracle_case{"armadillo", 2000, true});
   cases.push_back(Oracle_case{"bunny00", 100, false});
   cases.push_back(Oracle_case{"bunny00", 10, true});
+  // axis-aligned cylinder (one border loop): vertices in line with window ends (regression)
+  cases.push_back(Oracle_case{"cylinder", 1, false});
+  cases.push_back(Oracle_case{"cylinder", 10, false});
+  cases.push_back(Oracle_case{"cylinder", 10, true});
   return cases;
 }
 
@@ -263,6 +267,22 @@ INSTANTIATE_TEST_SUITE_P(real_meshes, Against_SMSP, ::testing::ValuesIn(oracle_c
                          });
 
 // ------------------------------------------------------------------ oracle-free
+
+// On CGAL's axis-aligned cylinder every window end runs exactly through the vertices of the
+// source's generator line, and the border circle develops into a straight line through the
+// source: those vertices were never given a distance (49 of 1200 left at +infinity) until
+// windows that graze an apex relaxed it.
+TEST(Exact_geodesics, every_vertex_of_a_connected_mesh_is_reached)
+{
+  const Mesh& m = cached_mesh("cylinder");
+  for(std::size_t s : {std::size_t(0), std::size_t(8), std::size_t(600), std::size_t(1199)}) {
+    std::vector<double> d(num_vertices(m));
+    SMGD::exact_geodesic_distances(m, CGAL::make_property_map(d), Mesh::Vertex_index(Mesh::size_type(s)));
+    std::size_t unreached = 0;
+    for(double x : d) unreached += !std::isfinite(x);
+    EXPECT_EQ(unreached, 0u) << "source " << s;
+  }
+}
 
 TEST(Exact_geodesics, flat_domain_gives_euclidean_distances)
 {

@@ -807,9 +807,29 @@ private:
         // (unless a face source may lie in its cone: see one_split_applies()).
         if(one_split_applies(w)) { if(xs < best.apex_x) right = false; else left = false; }
       }
+    } else if(grazes_apex(w, xs, L)) {
+      relax_grazed_apex(w, id, h, cx, cy);
     }
     if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
     if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
+  }
+
+  // The ray through the apex runs along an end of the window (up to rounding): the apex is seen
+  // from the window's edge, at the distance through that end, but the window does not split.
+  // Without this, vertices exactly in line with window ends are never given a distance (an
+  // axis-aligned cylinder: the source's generator line and, developed, its border circle).
+  // Such a window must not become the one-angle-one-split winner: it covers one side only.
+  static bool grazes_apex(const Window& w, double xs, double L)
+  {
+    const double tol = 1e-10 * L;
+    return xs >= w.b0 - tol && xs <= w.b1 + tol;
+  }
+
+  void relax_grazed_apex(const Window& w, Index id, Index h, double cx, double cy)
+  {
+    const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
+    const Index c = m_mesh.apex(h);
+    if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c)) push_vertex_event(c, dc);
   }
 
   // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
@@ -880,6 +900,7 @@ private:
       else release(id);
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
+      if(!(left && right) && grazes_apex(w, xs, L)) relax_grazed_apex(w, id, h, cx, cy);
       if(left && right && i != winner && one_split_applies(w)) { if(xs < best_x) right = false; else left = false; }
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
