@@ -253,8 +253,9 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm_in)`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{geom_traits}
- *     \cgalParamDescription{an instance of a model of `GeodesicTraits_3`}
- *     \cgalParamType{a model of `GeodesicTraits_3`}
+ *     \cgalParamDescription{an instance of the geometric traits}
+ *     \cgalParamType{a \cgal Kernel (a model of `GeodesicTraits_3` that the AABB tree of the
+ *       output optimisation accepts)}
  *     \cgalParamDefault{the kernel of the point type}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_index_map}
