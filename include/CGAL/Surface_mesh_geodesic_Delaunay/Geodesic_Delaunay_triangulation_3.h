@@ -623,18 +623,19 @@ private:
     m_dirty = true;
     std::fill(m_distance.begin(), m_distance.end(), infinity());
     std::fill(m_label.begin(), m_label.end(), no_sample());
-    for(auto& q : m_farthest) q = Heap();
     if(!m_samples.empty()) {
       m_geodesics.clear_sources();
       m_geodesics.add_sources(m_samples);
       m_geodesics.propagate();
+      // the engine's vertex indices are ours (the same vertex index map)
+      const auto& engine = m_geodesics.engine();
       for(std::size_t i = 0; i < m_vertices.size(); ++i) {
-        m_distance[i] = CGAL::to_double(m_geodesics.distance(m_vertices[i]));
-        const std::size_t l = m_geodesics.nearest_source(m_vertices[i]);
-        m_label[i] = (l == Geodesic_distances::no_source()) ? no_sample() : l;
+        m_distance[i] = engine.distance(internal::Index(i));
+        const internal::Index l = engine.nearest_source(internal::Index(i));
+        m_label[i] = (l == internal::null_index) ? no_sample() : std::size_t(l);
       }
     }
-    for(std::size_t i = 0; i < m_vertices.size(); ++i) push(i);
+    m_heaps_valid = false;   // the farthest-vertex heaps are rebuilt when first needed
   }
 
   // one propagation from the new sample, bounded by the farthest distance of its component plus
@@ -682,6 +683,7 @@ private:
 
   void push(std::size_t v)
   {
+    if(!m_heaps_valid) return;   // top_of() rebuilds them
     const std::size_t c = m_mesh.topology.component[v];
     if(c != internal::gd_none && m_distance[v] > 0) m_farthest[c].push(Heap_entry(m_distance[v], v));
   }
@@ -689,6 +691,11 @@ private:
   // the vertex of largest distance in component c (gd_none if all are at distance 0)
   std::size_t top_of(std::size_t c)
   {
+    if(!m_heaps_valid) {
+      for(auto& q : m_farthest) q = Heap();
+      m_heaps_valid = true;
+      for(std::size_t i = 0; i < m_vertices.size(); ++i) push(i);
+    }
     Heap& q = m_farthest[c];
     while(!q.empty() && q.top().first != m_distance[q.top().second]) q.pop();
     return q.empty() ? internal::gd_none : q.top().second;
@@ -785,6 +792,7 @@ private:
   std::vector<double> m_distance;
   std::vector<std::size_t> m_label;
   std::vector<Heap> m_farthest;
+  bool m_heaps_valid = false;
   std::vector<std::uint32_t> m_stamp;
   std::uint32_t m_current_stamp = 0;
 
