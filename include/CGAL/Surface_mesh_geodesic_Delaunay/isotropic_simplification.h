@@ -397,18 +397,30 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   }
   internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, threads);
   std::vector<vertex_descriptor> sample_vertices;
+  std::vector<std::pair<std::size_t, std::size_t> > pairs;
+  // the labelling, and the Delaunay neighbour pairs straight from it (the dual's validity checks
+  // run once, at the end)
   auto relabel = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     sample_vertices.clear();
     for(internal::Index i : samples) sample_vertices.push_back(vertex_of[i]);
     dt.set_samples(sample_vertices);
-    dt.edges();   // builds the Delaunay structure now, so that the time is counted here
+    pairs.clear();
+    std::vector<std::size_t> label(nv);
+    for(std::size_t i = 0; i < nv; ++i) label[i] = dt.label(vertex_of[i]);
+    for(std::size_t v = 0; v < nv; ++v)
+      for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
+        const std::size_t a = label[v], b = label[rings.ring[k]];
+        if(a < b && b != Triangulation::no_sample()) pairs.emplace_back(a, b);
+      }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     result.seconds_labelling += internal::seconds_since(t0);
   };
 
   auto evaluate = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
-    internal::Sample_evolution::Step step = evolution.evaluate(samples, dt.edges(), rule);
+    internal::Sample_evolution::Step step = evolution.evaluate(samples, pairs, rule);
     result.seconds_candidates += internal::seconds_since(t0);
     result.propagations += step.runs;
     result.reused_propagations += step.reused;
