@@ -181,7 +181,6 @@ public:
     const std::size_t m = samples.size();
     std::vector<std::size_t> order;
     for(std::size_t i = 0; i < m; ++i) if(step.proposal[i] != samples[i]) order.push_back(i);
-    std::vector<char> blocked(m, 0);
     if(independent_moves) {
       std::stable_sort(order.begin(), order.end(),
                        [&](std::size_t a, std::size_t b) { return step.gain[a] > step.gain[b]; });
