@@ -31,6 +31,17 @@ namespace CGAL {
 namespace Surface_mesh_geodesic_Delaunay {
 namespace internal {
 
+// 1 for an equilateral triangle, 0 for a degenerate one: 2 sqrt(3) area / (sum of squared edges)
+template <class Kernel>
+double triangle_shape(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                      const typename Kernel::Point_3& c)
+{
+  const double l = CGAL::to_double(CGAL::squared_distance(a, b) + CGAL::squared_distance(b, c) +
+                                   CGAL::squared_distance(c, a));
+  const typename Kernel::Vector_3 n = Kernel().construct_cross_product_vector_3_object()(b - a, c - a);
+  return l > 0 ? 2 * std::sqrt(3.) * std::sqrt(CGAL::to_double(n.squared_length())) / l : 0.;
+}
+
 /*
  * Continuous placement of the output vertices, after the evolution: the samples sit on input
  * vertices, so the output's edge lengths cannot be more even than the input's vertex spacing.
@@ -94,8 +105,8 @@ public:
         const Point& b = get(vpm_out, target(next(h, out), out));
         const Vector n0 = normal_with(h, old), n1 = normal_with(h, moved);
         if(!(CGAL::to_double(n0 * n1) > 0)) { ok = false; break; }
-        before = (std::min)(before, shape(a, old, b));
-        after = (std::min)(after, shape(a, moved, b));
+        before = (std::min)(before, triangle_shape<Kernel>(a, old, b));
+        after = (std::min)(after, triangle_shape<Kernel>(a, moved, b));
         edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
         ++degree;
       }
@@ -115,15 +126,6 @@ public:
       if(gap > CGAL::square(m_fidelity * mean_edge)) continue;
       put(vpm_out, v, moved);
     }
-  }
-
-  // 1 for an equilateral triangle, 0 for a degenerate one
-  static double shape(const Point& a, const Point& b, const Point& c)
-  {
-    const double l = CGAL::to_double(CGAL::squared_distance(a, b) + CGAL::squared_distance(b, c) +
-                                     CGAL::squared_distance(c, a));
-    const Vector n = Kernel().construct_cross_product_vector_3_object()(b - a, c - a);
-    return l > 0 ? 2 * std::sqrt(3.) * std::sqrt(CGAL::to_double(n.squared_length())) / l : 0.;
   }
 
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
@@ -155,12 +157,7 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
   auto cross = Kernel().construct_cross_product_vector_3_object();
   auto target_valence = [&](vertex_descriptor v) { return CGAL::is_border(v, out) ? 4 : 6; };
   auto valence = [&](vertex_descriptor v) { return int(CGAL::halfedges_around_target(v, out).size()); };
-  // 1 for an equilateral triangle, 0 for a degenerate one
-  auto shape = [&](const Point& a, const Point& b, const Point& c) {
-    const double l = CGAL::to_double((b - a).squared_length() + (c - b).squared_length() + (a - c).squared_length());
-    const double ar = std::sqrt(CGAL::to_double(cross(b - a, c - a).squared_length()));
-    return l > 0 ? 2 * std::sqrt(3.) * ar / l : 0.;
-  };
+  auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
   std::size_t flips = 0;
   for(std::size_t sweep = 0; sweep < max_sweeps; ++sweep) {
     std::size_t this_sweep = 0;

@@ -142,12 +142,8 @@ public:
           values.push_back(d);
         }
         if(!complete || values.size() < 2) continue;
-        double mean = 0;
-        for(double v : values) mean += v;
-        mean /= double(values.size());
-        double var = 0;
-        for(double v : values) var += (v - mean) * (v - mean);
-        var /= double(values.size());
+        double mean, var;
+        mean_and_variance(values, mean, var);
         const double score = var + rule.length_pull * (mean - target) * (mean - target);
         if(c == samples[i]) current = score;
         // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
@@ -213,14 +209,21 @@ private:
   static double relative_deviation(const std::vector<double>& values)
   {
     if(values.size() < 2) return 0.;
-    double mean = 0;
+    double mean, var;
+    mean_and_variance(values, mean, var);
+    if(!std::isfinite(mean)) return std::numeric_limits<double>::infinity();
+    return mean > 0 ? std::sqrt(var) / mean : 0.;
+  }
+
+  // the mean and the population variance (two passes)
+  static void mean_and_variance(const std::vector<double>& values, double& mean, double& var)
+  {
+    mean = 0;
     for(double v : values) mean += v;
     mean /= double(values.size());
-    if(!std::isfinite(mean)) return std::numeric_limits<double>::infinity();
-    double var = 0;
+    var = 0;
     for(double v : values) var += (v - mean) * (v - mean);
     var /= double(values.size());
-    return mean > 0 ? std::sqrt(var) / mean : 0.;
   }
 
   struct Cached_run
