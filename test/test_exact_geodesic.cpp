@@ -12,6 +12,7 @@
 // differ by rounding only (observed: <= 1e-12 relative).
 
 #include <smgd_support/data.h>
+#include <smgd_support/smsp_sources.h>
 #include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
@@ -133,15 +134,7 @@ std::array<vertex_descriptor, 3> corners(const Mesh& m, face_descriptor f)
 
 SMSP::Face_location smsp_vertex_location(const Mesh& m, vertex_descriptor v)
 {
-  for(auto h : CGAL::halfedges_around_target(v, m)) {
-    if(is_border(h, m)) continue;
-    const face_descriptor f = face(h, m);
-    SMSP::Barycentric_coordinates w{{0, 0, 0}};
-    const auto c = corners(m, f);
-    for(int i = 0; i < 3; ++i) if(c[i] == v) w[i] = 1;
-    return SMSP::Face_location(f, w);
-  }
-  throw std::runtime_error("isolated vertex");
+  return smgd_support::smsp_vertex_location<SMSP>(m, v);
 }
 
 void add_smsp_source(SMSP& smsp, const Mesh& m, bool face_sources, const std::vector<vertex_descriptor>& vs,

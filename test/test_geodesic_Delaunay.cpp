@@ -8,6 +8,7 @@
 // relabelling, the defect report, sampling, and the generic interfaces.
 
 #include <smgd_support/data.h>
+#include <smgd_support/smsp_sources.h>
 #include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
@@ -164,19 +165,9 @@ INSTANTIATE_TEST_SUITE_P(real_meshes, Repaired_dual, ::testing::ValuesIn(repair_
                            return s;
                          });
 
-// SMSP asserts on border vertices given as vertices: give them as a corner of a face
 SMSP::Face_location smsp_location(const Mesh& m, vertex_descriptor v)
 {
-  for(auto h : CGAL::halfedges_around_target(v, m)) {
-    if(is_border(h, m)) continue;
-    const face_descriptor f = face(h, m);
-    const auto g = halfedge(f, m);
-    const std::array<vertex_descriptor, 3> c = {{source(g, m), target(g, m), target(next(g, m), m)}};
-    SMSP::Barycentric_coordinates w{{0, 0, 0}};
-    for(int i = 0; i < 3; ++i) if(c[i] == v) w[i] = 1;
-    return SMSP::Face_location(f, w);
-  }
-  throw std::runtime_error("isolated vertex");
+  return smgd_support::smsp_vertex_location<SMSP>(m, v);
 }
 
 TEST(Geodesic_Voronoi, labels_agree_with_SMSP)
@@ -492,17 +483,7 @@ TEST(Geodesic_Delaunay, voronoi_edge_points_are_equidistant)
     std::vector<std::unique_ptr<SMSP> > single;
     for(vertex_descriptor v : s) {
       single.emplace_back(new SMSP(m));
-      // SMSP asserts on border vertices given as vertices: give a corner of a face
-      for(auto h : CGAL::halfedges_around_target(v, m)) {
-        if(is_border(h, m)) continue;
-        const auto f = face(h, m);
-        SMSP::Barycentric_coordinates w{{0, 0, 0}};
-        const auto h0 = halfedge(f, m);
-        const vertex_descriptor c[3] = {source(h0, m), target(h0, m), target(next(h0, m), m)};
-        for(int i = 0; i < 3; ++i) if(c[i] == v) w[i] = 1;
-        single.back()->add_source_point(f, w);
-        break;
-      }
+      single.back()->add_source_point(smsp_location(m, v));
       single.back()->build_sequence_tree();
     }
     std::size_t checked = 0, interior = 0;

@@ -7,6 +7,7 @@
 // invariance, the visitor, bad input.
 
 #include <smgd_support/data.h>
+#include <smgd_support/smsp_sources.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
@@ -141,22 +142,6 @@ INSTANTIATE_TEST_SUITE_P(real_meshes, Simplified, ::testing::ValuesIn(topology_c
 
 // ------------------------------------------------------------------ the paper's rule
 
-// SMSP asserts on border vertices given as vertices: give them as a corner of a face
-SMSP::Face_location smsp_location(const Mesh& m, vertex_descriptor v)
-{
-  for(auto h : CGAL::halfedges_around_target(v, m)) {
-    if(is_border(h, m)) continue;
-    const auto f = face(h, m);
-    SMSP::Barycentric_coordinates b = {{0, 0, 0}};
-    int k = 0;
-    for(auto g : CGAL::halfedges_around_face(halfedge(f, m), m)) {
-      if(source(g, m) == v) b[k] = 1;
-      ++k;
-    }
-    return SMSP::Face_location(f, b);
-  }
-  return SMSP::Face_location();
-}
 
 // One iteration of the paper's mode, redone by brute force: the Delaunay neighbours from our
 // Delaunay structure, every candidate's distances to them from CGAL's SMSP (one full run per
@@ -178,7 +163,7 @@ TEST(Paper_rule, one_iteration_matches_a_brute_force_evaluation_with_SMSP)
   std::vector<std::vector<double> > dist(ns);   // SMSP distance field of every sample
   for(std::size_t j = 0; j < ns; ++j) {
     SMSP smsp(m);
-    smsp.add_source_point(smsp_location(m, start[j]));
+    smsp.add_source_point(smgd_support::smsp_vertex_location<SMSP>(m, start[j]));
     smsp.build_sequence_tree();
     dist[j].resize(num_vertices(m));
     for(auto v : vertices(m)) dist[j][std::size_t(v)] = smsp.shortest_distance_to_source_points(v).first;
