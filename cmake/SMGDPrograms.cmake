@@ -10,6 +10,10 @@
 #                            an executable in build/bin, linked with the package and
 #                            SMGD::support, compiled with -Wall -Wextra (and -Werror when
 #                            CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_WARNINGS_AS_ERRORS is ON).
+#   CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS
+#                            e.g. "address,undefined": every program is compiled and linked with
+#                            -fsanitize=<list>, and any report is fatal (README: the sanitizer
+#                            pass of the test command).
 
 add_library(smgd_support INTERFACE)
 add_library(SMGD::support ALIAS smgd_support)
@@ -18,6 +22,25 @@ target_compile_definitions(smgd_support INTERFACE
                            "SMGD_DATA_DIR=\"${SMGD_DATA_DIR}\""
                            "SMGD_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(smgd_support INTERFACE CGAL::Surface_mesh_geodesic_Delaunay)
+
+set(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS "" CACHE STRING
+    "Sanitizers for the project's programs, as for -fsanitize= (e.g. address,undefined); empty: none")
+set(SMGD_SANITIZER_FLAGS "")
+set(SMGD_SANITIZER_LINK_FLAGS "")
+if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS)
+  # no recovery: a report fails the test that triggered it; frame pointers for readable stacks;
+  # -O1 (after the build type's -O3): the sanitizers' advice, and CGAL's templates compile
+  # twice as fast
+  set(SMGD_SANITIZER_FLAGS -fsanitize=${CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS}
+                           -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  set(SMGD_SANITIZER_LINK_FLAGS -fsanitize=${CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's flow analysis gives false maybe-uninitialized warnings under -fsanitize (in
+    # CGAL's property maps); the normal build keeps the warning
+    list(APPEND SMGD_SANITIZER_FLAGS -Wno-maybe-uninitialized)
+  endif()
+  message(STATUS "Programs built with -fsanitize=${CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_SANITIZERS}")
+endif()
 
 set(SMGD_WARNING_FLAGS "")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -33,5 +56,6 @@ function(smgd_add_program name)
   endif()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE CGAL::Surface_mesh_geodesic_Delaunay SMGD::support)
-  target_compile_options(${name} PRIVATE ${SMGD_WARNING_FLAGS})
+  target_compile_options(${name} PRIVATE ${SMGD_WARNING_FLAGS} ${SMGD_SANITIZER_FLAGS})
+  target_link_options(${name} PRIVATE ${SMGD_SANITIZER_LINK_FLAGS})
 endfunction()

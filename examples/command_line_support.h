@@ -11,6 +11,8 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <cerrno>
 #include <cmath>
@@ -53,14 +55,62 @@ inline double parse_double(const std::string& s, const std::string& what)
   return v;
 }
 
-/// Reads `path` as a polygon soup so that vertex i and face j of `mesh` are the
-/// i-th point and the j-th polygon of the file; `polygons` keeps the file's
-/// vertex order of each face.  Refuses, with a message, what is not an
-/// oriented 2-manifold triangle mesh with finite coordinates.
-template <class Mesh>
-void read_triangle_mesh_in_file_order(const std::string& path, Mesh& mesh,
-                                      std::vector<std::vector<std::size_t> >& polygons)
+/// What `read_triangle_mesh()` may change in the file's polygons.
+struct Read_policy
 {
+  /// split polygons of more than three vertices into triangles (with
+  /// `Polygon_mesh_processing::triangulate_faces()`); otherwise refuse them
+  bool triangulate_polygons = true;
+  /// repair the soup first: merge duplicate points, drop degenerate and
+  /// duplicate polygons and isolated points, orient it consistently and split
+  /// non-manifold vertices (`repair_polygon_soup()`, `orient_polygon_soup()`);
+  /// vertex and face numbers then no longer follow the file
+  bool repair = false;
+  /// without repair: reverse polygons to orient the soup consistently when
+  /// that needs no new point (the numbering stays the file's); refuse otherwise
+  bool orient = true;
+};
+
+/// What `read_triangle_mesh()` changed, for a note on stderr.
+struct Read_report
+{
+  std::size_t polygons_triangulated = 0;
+  std::size_t points_before_repair = 0, polygons_before_repair = 0;
+  bool repaired = false;          // the repair changed the soup
+  bool orientation_changed = false; // orient_polygon_soup() had to split vertices or flip polygons
+  std::size_t polygons_reversed = 0;  // without repair: polygons turned to orient the soup
+
+  /// one line ("" when nothing changed)
+  std::string note(const std::string& path, std::size_t points, std::size_t polygons) const
+  {
+    std::string s;
+    if(repaired)
+      s += "repaired '" + path + "' (" + std::to_string(points_before_repair) + " points, " +
+           std::to_string(polygons_before_repair) + " polygons -> " + std::to_string(points) + " points, " +
+           std::to_string(polygons) + " polygons" +
+           (orientation_changed ? ", orientation fixed or non-manifold vertices split" : "") + ")";
+    if(polygons_reversed > 0)
+      s += std::string(s.empty() ? "" : "; ") + "reversed " + std::to_string(polygons_reversed) +
+           " faces to orient the mesh consistently";
+    if(polygons_triangulated > 0)
+      s += std::string(s.empty() ? "" : "; ") + "triangulated " + std::to_string(polygons_triangulated) +
+           " polygons of more than three vertices";
+    return s;
+  }
+};
+
+/// Reads `path` as a polygon soup and builds `mesh` from it.  Without repair,
+/// vertex i is the i-th point of the file, face j the j-th polygon when it is a
+/// triangle (the triangles of split polygons come after the file's faces), and
+/// `polygons` keeps the file's vertex order of each face.  Refuses, with a
+/// message, what is not an oriented 2-manifold polygon mesh with finite
+/// coordinates after the changes the policy allows.
+template <class Mesh>
+Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
+                               std::vector<std::vector<std::size_t> >& polygons,
+                               const Read_policy& policy = Read_policy())
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
   typedef typename boost::property_traits<
     typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
   std::ifstream probe(path);
@@ -68,26 +118,79 @@ void read_triangle_mesh_in_file_order(const std::string& path, Mesh& mesh,
   probe.close();
   std::vector<Point> points;
   polygons.clear();
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons))
-    throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
-  if(polygons.empty()) throw Input_error("'" + path + "' has no face");
+  bool read = false;
+  try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
+  if(!read) throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
+  if(points.empty()) throw Input_error("'" + path + "' has no vertex");
+  if(polygons.empty()) throw Input_error("'" + path + "' has no face (a point set or polylines, not a surface)");
   for(const Point& p : points)
     if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
       throw Input_error("'" + path + "' has a vertex with a NaN or infinite coordinate");
   for(std::size_t j = 0; j < polygons.size(); ++j) {
-    if(polygons[j].size() != 3)
+    if(polygons[j].size() < 3)
+      throw Input_error("face " + std::to_string(j) + " of '" + path + "' has " +
+                        std::to_string(polygons[j].size()) + " vertices: a face needs at least 3");
+    if(polygons[j].size() > 3 && !policy.triangulate_polygons)
       throw Input_error("face " + std::to_string(j) + " of '" + path + "' has " +
                         std::to_string(polygons[j].size()) +
                         " vertices: only triangle meshes are supported (triangulate first)");
     for(std::size_t i : polygons[j])
-      if(i >= points.size()) throw Input_error("face " + std::to_string(j) + " refers to a missing vertex");
+      if(i >= points.size())
+        throw Input_error("face " + std::to_string(j) + " of '" + path + "' refers to vertex " +
+                          std::to_string(i) + ", which does not exist");
   }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Input_error("'" + path + "' is not an oriented 2-manifold triangle mesh "
-                      "(non-manifold edges or vertices, or inconsistent orientation)");
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  Read_report report;
+  if(policy.repair) {
+    report.points_before_repair = points.size();
+    report.polygons_before_repair = polygons.size();
+    PMP::repair_polygon_soup(points, polygons);
+    if(polygons.empty()) throw Input_error("'" + path + "' has no face left after removing degenerate faces");
+    const std::vector<std::vector<std::size_t> > before = polygons;
+    const std::size_t points_before = points.size();
+    // false when points had to be duplicated (non-manifold vertices or edges)
+    const bool oriented = PMP::orient_polygon_soup(points, polygons);
+    report.orientation_changed = !oriented || points.size() != points_before || polygons != before;
+    report.repaired = report.orientation_changed || points.size() != report.points_before_repair ||
+                      polygons.size() != report.polygons_before_repair;
+  }
+  // without repair, `polygons` stays as in the file; the mesh may be built from reversed ones
+  std::vector<std::vector<std::size_t> > oriented;
+  const std::vector<std::vector<std::size_t> >* faces = &polygons;
+  if(!policy.repair && policy.orient && !PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+    std::vector<Point> oriented_points = points;
+    oriented = polygons;
+    // orient_polygon_soup() only appends points (copies of non-manifold ones): none may come
+    if(PMP::orient_polygon_soup(oriented_points, oriented) && oriented_points.size() == points.size()) {
+      for(std::size_t j = 0; j < polygons.size(); ++j)
+        if(oriented[j] != polygons[j]) ++report.polygons_reversed;
+      faces = &oriented;
+    }
+  }
+  if(!PMP::is_polygon_soup_a_polygon_mesh(*faces))
+    throw Input_error("'" + path + "' is not an oriented 2-manifold surface (non-manifold edges or vertices, "
+                      "or faces with repeated vertices)");
+  PMP::polygon_soup_to_polygon_mesh(points, *faces, mesh);
   if(num_vertices(mesh) != points.size() || num_faces(mesh) != polygons.size())
     throw Input_error("'" + path + "': the mesh could not be built in file order");
+  for(const auto& polygon : polygons)
+    if(polygon.size() > 3) ++report.polygons_triangulated;
+  if(report.polygons_triangulated > 0) {
+    bool ok = false;
+    try { ok = PMP::triangulate_faces(mesh); } catch(...) { ok = false; }
+    if(!ok) throw Input_error("'" + path + "': a polygon could not be triangulated");
+  }
+  return report;
+}
+
+/// Reads `path` keeping the file's numbering (vertex i = the i-th point): as
+/// `read_triangle_mesh()` without repair and without triangulation.
+template <class Mesh>
+void read_triangle_mesh_in_file_order(const std::string& path, Mesh& mesh,
+                                      std::vector<std::vector<std::size_t> >& polygons)
+{
+  Read_policy policy;
+  policy.triangulate_polygons = false;
+  read_triangle_mesh(path, mesh, polygons, policy);
 }
 
 /// a temporary name beside `path`, keeping its extension (CGAL's writers pick the format by it)

@@ -73,11 +73,13 @@ const char* const usage =
   "usage: geodesic_delaunay INPUT --samples N [--seed S] [--sampling random|farthest] [--sample-file FILE] "
   "[--repair] [--voronoi OUT.ply] [--delaunay OUT.off] [--delaunay-edges OUT.txt] [--voronoi-edges OUT.txt]";
 
-// vertex i is the i-th point of the file
+// vertex i is the i-th point of the file; polygons are triangulated (and said so)
 void read_mesh(const std::string& path, Mesh& mesh)
 {
   std::vector<std::vector<std::size_t> > polygons;
-  smgd_cli::read_triangle_mesh_in_file_order(path, mesh, polygons);
+  const smgd_cli::Read_report read = smgd_cli::read_triangle_mesh(path, mesh, polygons);
+  const std::string note = read.note(path, num_vertices(mesh), polygons.size());
+  if(!note.empty()) std::cerr << "geodesic_delaunay: note: " << note << "\n";
 }
 
 std::vector<vertex_descriptor> read_sample_file(const std::string& path, const Mesh& mesh)

@@ -87,9 +87,12 @@ std::vector<Geodesics::Face_location> read_sources_file(const std::string& path,
     } else if(kind == "f") {
       if(tok.size() != 4) throw Input_error(where + ": expected 'f I b0 b1 b2'");
       const unsigned long long f = parse_unsigned(tok[0], where);
-      if(f >= num_faces(mesh))
+      if(f >= polygons.size())
         throw Input_error(where + ": face " + tok[0] + " is out of range (the mesh has " +
-                          std::to_string(num_faces(mesh)) + " faces)");
+                          std::to_string(polygons.size()) + " faces)");
+      if(polygons[f].size() != 3)
+        throw Input_error(where + ": face " + tok[0] + " has " + std::to_string(polygons[f].size()) +
+                          " vertices (it was triangulated on reading): face sources need a triangle");
       std::array<double, 3> b;
       for(int k = 0; k < 3; ++k) b[k] = parse_double(tok[k + 1], where);
       if(b[0] < 0 || b[1] < 0 || b[2] < 0 || std::abs(b[0] + b[1] + b[2] - 1) > 1e-9)
@@ -161,7 +164,11 @@ int main(int argc, char** argv)
 
     Mesh mesh;
     std::vector<std::vector<std::size_t> > polygons;
-    smgd_cli::read_triangle_mesh_in_file_order(input, mesh, polygons);
+    // vertex i stays the i-th point of the file; polygons are triangulated (their triangles
+    // come after the file's faces)
+    const smgd_cli::Read_report read = smgd_cli::read_triangle_mesh(input, mesh, polygons);
+    const std::string note = read.note(input, num_vertices(mesh), polygons.size());
+    if(!note.empty()) std::cerr << "geodesic_distances: note: " << note << "\n";
 
     std::vector<Mesh::Vertex_index> vertex_sources;
     std::vector<Geodesics::Face_location> face_sources;

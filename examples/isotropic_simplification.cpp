@@ -143,7 +143,14 @@ int main(int argc, char** argv)
     }
     Mesh mesh;
     std::vector<std::vector<std::size_t> > polygons;
-    smgd_cli::read_triangle_mesh_in_file_order(input, mesh, polygons);
+    // the output is a new mesh, so the input may be repaired: duplicate points merged,
+    // degenerate faces dropped, orientation fixed, non-manifold vertices split, polygons
+    // triangulated; each change is said on stderr
+    smgd_cli::Read_policy policy;
+    policy.repair = true;
+    const smgd_cli::Read_report read = smgd_cli::read_triangle_mesh(input, mesh, polygons, policy);
+    const std::string note = read.note(input, num_vertices(mesh), polygons.size());
+    if(!note.empty() && !quiet) std::cerr << "isotropic_simplification: note: " << note << "\n";
     if(vertices < 1 || std::size_t(vertices) > num_vertices(mesh))
       throw Input_error("--vertices " + std::to_string(vertices) + ": expected 1 to the input's " +
                         std::to_string(num_vertices(mesh)) + " vertices");

@@ -21,6 +21,7 @@ packages=(
   libcgal-demo      # CGAL's data set: /usr/share/doc/libcgal-dev/data.tar.gz (real meshes)
   libgtest-dev      # GoogleTest
   libopenmesh-dev   # OpenMesh, to test the package through CGAL's OpenMesh graph adaptor
+  assimp-testmodels # more real-world mesh files (OBJ, PLY, STL, OFF) for the corpus run
   doxygen           # the documentation (and its test)
 )
 

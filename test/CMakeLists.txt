@@ -113,7 +113,74 @@ smgd_add_test_executable(test_geodesic_Delaunay test_geodesic_Delaunay.cpp)
 smgd_add_cli_test(geodesic_delaunay)
 
 # isotropic simplification: topology on real meshes, the paper's rule by brute force with SMSP,
-# determinism and thread-count invariance, the visitor, bad input
-smgd_add_test_executable(test_isotropic_simplification test_isotropic_simplification.cpp)
+# determinism and thread-count invariance, the visitor, bad input; test_reliability.cpp: random
+# meshes against SMSP, scale invariance, calls from several threads
+smgd_add_test_executable(test_isotropic_simplification test_isotropic_simplification.cpp test_reliability.cpp)
 
 smgd_add_cli_test(isotropic_simplification)
+
+# --- the corpus run: every surface mesh of CGAL's data set and of Debian's assimp-testmodels ----
+# through isotropic_simplification and geodesic_distances; `ctest -L corpus` runs it alone and
+# writes build/test/corpus/REPORT.md (its last copy is committed as test/corpus/REPORT.md).
+if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
+  smgd_add_program(corpus_check corpus/corpus_check.cpp)
+  set(SMGD_ASSIMP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH
+      "Debian's assimp-testmodels, part of the corpus run")
+  set(corpus_entries "")
+  foreach(folder meshes)  # points_3/ holds point sets, not surfaces
+    file(GLOB_RECURSE found "${SMGD_DATA_DIR}/${folder}/*")
+    list(SORT found)
+    foreach(f IN LISTS found)
+      if(f MATCHES "\\.([oO][fF][fF]|[pP][lL][yY]|[oO][bB][jJ]|[sS][tT][lL])$")
+        file(RELATIVE_PATH label "${SMGD_DATA_DIR}" "${f}")
+        string(APPEND corpus_entries "cgal-data/${label}\t${f}\n")
+      endif()
+    endforeach()
+  endforeach()
+  if(IS_DIRECTORY "${SMGD_ASSIMP_MODELS_DIR}")
+    file(GLOB_RECURSE found "${SMGD_ASSIMP_MODELS_DIR}/*")
+    list(SORT found)
+    foreach(f IN LISTS found)
+      if(f MATCHES "\\.([oO][fF][fF]|[pP][lL][yY]|[oO][bB][jJ]|[sS][tT][lL])$")
+        file(RELATIVE_PATH label "${SMGD_ASSIMP_MODELS_DIR}" "${f}")
+        string(APPEND corpus_entries "assimp/${label}\t${f}\n")
+      endif()
+    endforeach()
+  else()
+    message(STATUS "${SMGD_ASSIMP_MODELS_DIR} not found (Debian package assimp-testmodels): "
+                   "the corpus run covers CGAL's data set only")
+  endif()
+  # defective input, one case each (test/cli/bad_input_cli.cmake)
+  add_test(NAME cli.bad_input
+           COMMAND "${CMAKE_COMMAND}"
+                   -DSIMPLIFY=$<TARGET_FILE:isotropic_simplification>
+                   -DDISTANCES=$<TARGET_FILE:geodesic_distances>
+                   -DCHECK=$<TARGET_FILE:corpus_check>
+                   -DDATA=${SMGD_DATA_DIR}/meshes -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_cli.cmake")
+  set_tests_properties(cli.bad_input PROPERTIES LABELS "cli")
+
+  set(corpus_dir "${CMAKE_CURRENT_BINARY_DIR}/corpus")
+  file(WRITE "${corpus_dir}/files.txt" "${corpus_entries}")
+  set(corpus_shards 2)
+  set(corpus_reports "")
+  math(EXPR last_shard "${corpus_shards} - 1")
+  foreach(shard RANGE ${last_shard})
+    add_test(NAME corpus.shard${shard}
+             COMMAND "${CMAKE_COMMAND}"
+                     -DSIMPLIFY=$<TARGET_FILE:isotropic_simplification>
+                     -DDISTANCES=$<TARGET_FILE:geodesic_distances>
+                     -DCHECK=$<TARGET_FILE:corpus_check>
+                     -DFILES=${corpus_dir}/files.txt -DSHARD=${shard} -DSHARDS=${corpus_shards}
+                     -DWORK=${corpus_dir}/work${shard} -DREPORT=${corpus_dir}/shard${shard}.tsv
+                     -DTIMEOUT=300
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.cmake")
+    set_tests_properties(corpus.shard${shard} PROPERTIES LABELS "corpus" TIMEOUT 1800)
+    list(APPEND corpus_reports "${corpus_dir}/shard${shard}.tsv")
+  endforeach()
+  string(REPLACE ";" "," corpus_reports_arg "${corpus_reports}")
+  add_test(NAME corpus.report
+           COMMAND "${CMAKE_COMMAND}" "-DREPORTS=${corpus_reports_arg}" -DOUTPUT=${corpus_dir}/REPORT.md
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/corpus/merge_report.cmake")
+  set_tests_properties(corpus.report PROPERTIES LABELS "corpus" DEPENDS "corpus.shard0;corpus.shard1")
+endif()
