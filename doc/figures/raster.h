@@ -445,7 +445,7 @@ inline void fill_rect(Image& img, int x0, int y0, int x1, int y1, const Rgb& c)
 }
 
 namespace detail {
-// 5x7 glyphs, one string of 7 rows of 5 characters ('#' set), for the characters plots use
+// 5x7 glyphs, one string of 7 rows of 5 characters ('#' set), for the characters the figures use
 struct Glyph { char c; const char* rows; };
 inline const char* glyph_rows(char ch)
 {
@@ -479,16 +479,16 @@ inline const char* glyph_rows(char ch)
     {'a', "...........###.....#.#####...#.####"}, {'b', "#....#....#.##.##..##...##...#####."},
     {'c', "...........###.#....#....#...#.###."}, {'d', "....#....#.##.##..###...##...#.####"},
     {'e', "...........###.#...#######.....###."}, {'f', "..##..#..#.#....###...#....#....#.."},
-    {'g', ".....####.#...##...#.####....#.###."}, {'h', "#....#....#.##.##..##...##...##...#"},
+    {'g', ".#####...##...##...#.####....#.###."}, {'h', "#....#....#.##.##..##...##...##...#"},
     {'i', "..#........##....#....#....#...###."}, {'j', "...#.......##....#....#.#..#..##..."},
     {'k', "#....#....#..#.#.#..##...#.#..#..#."}, {'l', ".##....#....#....#....#....#...###."},
     {'m', "..........##.#.#.#.##.#.##...##...#"}, {'n', "..........#.##.##..##...##...##...#"},
-    {'o', "...........###.#...##...##...#.###."}, {'p', "..........####.#...#####.#....#...."},
-    {'q', "...........##.#..#..###....#....#.."}, {'r', "..........#.##.##...#....#....#...."},
+    {'o', "...........###.#...##...##...#.###."}, {'p', "####.#...##...##...#####.#....#...."},
+    {'q', ".#####...##...##...#.####....#....#"}, {'r', "..........#.##.##...#....#....#...."},
     {'s', "..........####.#.....###.....#####."}, {'t', ".#....#...###...#....#....#..#..##."},
     {'u', "..........#...##...##...##..##.##.#"}, {'v', "..........#...##...##...#.#.#...#.."},
     {'w', "..........#...##...##.#.##.#.#.#.#."}, {'x', "..........#...#.#.#...#...#.#.#...#"},
-    {'y', "..........#...##...#.####....#.###."}, {'z', "..........#####...#...#...#...#####"},
+    {'y', "#...##...##...##...#.####....#.###."}, {'z', "..........#####...#...#...#...#####"},
   };
   for(const Glyph& g : glyphs)
     if(g.c == ch) return g.rows;
@@ -505,13 +505,15 @@ inline void draw_text(Image& img, const std::string& text, int x, int y, int sca
   for(std::size_t i = 0; i < text.size(); ++i) {
     const char* rows = detail::glyph_rows(text[i]);
     const std::string r(rows);
+    // g, p, q and y are drawn two rows lower: their last two rows are the descender
+    const int drop = (text[i] == 'g' || text[i] == 'p' || text[i] == 'q' || text[i] == 'y') ? 2 * scale : 0;
     for(int row = 0; row < 7; ++row)
       for(int col = 0; col < 5; ++col) {
         const std::size_t k = std::size_t(row * 5 + col);
         if(k >= r.size() || r[k] != '#') continue;
         for(int sy = 0; sy < scale; ++sy)
           for(int sx = 0; sx < scale; ++sx) {
-            const int gx = int(i) * 6 * scale + col * scale + sx, gy = row * scale + sy;
+            const int gx = int(i) * 6 * scale + col * scale + sx, gy = row * scale + sy + drop;
             if(vertical) img.blend(x + gy, y - gx, c, 1.);
             else img.blend(x + gx, y + gy, c, 1.);
           }
