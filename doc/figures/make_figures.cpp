@@ -333,6 +333,13 @@ Simplified pipeline(const Figure_mesh& fm, const std::string& dir)
     panel_image(dt, fm.view, in.points, "Delaunay triangulation"),
     panel_image(out, fm.view, in.points, "output, " + with_thousands(num_vertices(s.output)) + " v.")};
   save(row_of(panels), dir, std::string(fm.name) + "_pipeline.png");
+  if(std::string(fm.name) == "elephant") {   // the reference manual's package picture
+    Drawable plain = cells;
+    plain.dots.clear();
+    Renderer small(160, 160);
+    small.draw(plain, fm.view, &in.points);
+    save(small.image(), dir, "package_picture.png");
+  }
   std::cout << "  " << fm.name << ": " << s.result.iterations << " iterations, valid " << s.result.valid << ", "
             << s.result.seconds_total << " s\n";
   return s;
