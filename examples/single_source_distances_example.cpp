@@ -13,8 +13,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
