@@ -9,6 +9,7 @@ if(ZLIB_FOUND)
   smgd_add_program(make_figures make_figures.cpp)
   set_target_properties(make_figures PROPERTIES EXCLUDE_FROM_ALL TRUE)
   target_link_libraries(make_figures PRIVATE ZLIB::ZLIB)
+  target_include_directories(make_figures PRIVATE "${PROJECT_SOURCE_DIR}/benchmark")   # mesh_quality.h
   add_custom_target(figures
                     COMMAND make_figures "${PROJECT_SOURCE_DIR}/doc/fig"
                     DEPENDS make_figures

@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 
 #include "raster.h"
+#include "mesh_quality.h"   // benchmark/: Q and the Hausdorff distance, as in the benchmark tables
 
 #include <smgd_support/data.h>
 
@@ -84,16 +85,27 @@ Drawable drawable(const Mesh& m)
   return d;
 }
 
-// a panel: the drawing, then a caption in its top left corner
-Image panel_image(const Drawable& d, const View& view, const std::vector<Vec3>& fit, const std::string& caption)
+// a panel: the drawing, then a caption in its top left corner (a second line if not empty)
+Image panel_image(const Drawable& d, const View& view, const std::vector<Vec3>& fit, const std::string& caption,
+                  const std::string& second_line = std::string())
 {
-  const int band = 22;   // the caption's band above the drawing
+  const int band = second_line.empty() ? 22 : 40;   // the caption's band above the drawing
   Renderer r(panel, panel - band);
   r.draw(d, view, &fit);
   Image img(panel, panel, Rgb{{1, 1, 1}});
   img.paste(r.image(), 0, band);
   draw_text(img, caption, 6, 5, 2, ink);
+  if(!second_line.empty()) draw_text(img, second_line, 6, 23, 2, ink);
   return img;
+}
+
+// "Qavg 0.894 Hausdorff 0.92%", with the measures of benchmark/mesh_quality.h
+std::string quality_line(const Mesh& output, const Mesh& input)
+{
+  const smgd_bench::Mesh_quality q = smgd_bench::mesh_quality(output, input);
+  char line[64];
+  std::snprintf(line, sizeof line, "Qavg %.3f Hausdorff %.2f%%", q.q_avg, q.hausdorff_percent_of_diagonal);
+  return line;
 }
 
 void save(const Image& img, const std::string& dir, const std::string& name)
@@ -363,9 +375,11 @@ void comparison(const Figure_mesh& fm, const Mesh& ours, const std::string& dir,
     for(const Vec3& p : in.points) if(p[1] > ymin + 0.55 * (ymax - ymin)) fit.push_back(p);
   }
   const std::vector<Image> panels = {
-    panel_image(wire(ours), view, fit, "ours, " + with_thousands(num_vertices(ours)) + " v."),
-    panel_image(wire(remesh), view, fit, "isotropic_remeshing, " + with_thousands(num_vertices(remesh))),
-    panel_image(wire(collapse), view, fit, "edge_collapse LT, " + with_thousands(num_vertices(collapse)))};
+    panel_image(wire(ours), view, fit, "ours, " + with_thousands(num_vertices(ours)) + " v.", quality_line(ours, input)),
+    panel_image(wire(remesh), view, fit, "isotropic_remeshing, " + with_thousands(num_vertices(remesh)),
+                quality_line(remesh, input)),
+    panel_image(wire(collapse), view, fit, "edge_collapse LT, " + with_thousands(num_vertices(collapse)),
+                quality_line(collapse, input))};
   save(row_of(panels), dir, std::string(fm.name) + "_comparison.png");
 }
 
