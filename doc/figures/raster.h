@@ -322,9 +322,6 @@ public:
             double edge = std::numeric_limits<double>::infinity();
             for(int i = 0; i < 3; ++i)
               if(i != k && d.vertex_labels[t[i]] != d.vertex_labels[t[k]]) {
-                const Vec3& pk = s[t[k]];
-                const Vec3& pi = s[t[i]];
-                (void)pk; (void)pi;
                 const double gx = grad_x(a, b, c, area, k) - grad_x(a, b, c, area, i);
                 const double gy = grad_y(a, b, c, area, k) - grad_y(a, b, c, area, i);
                 edge = std::min(edge, (w[k] - w[i]) / std::max(1e-12, std::hypot(gx, gy)));
