@@ -20,11 +20,15 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <smgd_support/generated_meshes.h>
+
 #include <boost/property_map/property_map.hpp>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <iterator>
+#include <set>
 #include <vector>
 
 namespace {
@@ -105,6 +109,91 @@ TEST(GeodesicTraitsArchetype, ExactGeodesicDistances)
   g.shortest_path_points(vertex_descriptor(9), std::back_inserter(path));
   EXPECT_GE(path.size(), 2u);
   EXPECT_GT(g.distance(vertex_descriptor(9)), 0.);
+}
+
+// geodesic Voronoi / Delaunay: the sampling functions, the labelling, the free function and every
+// member of the class that uses the traits, compared with the same calls on the kernel (the traits
+// compute the same doubles, so the results are identical, not only close)
+TEST(GeodesicTraitsArchetype, GeodesicDelaunay)
+{
+  namespace SMGD = CGAL::Surface_mesh_geodesic_Delaunay;
+  const Surface_mesh sm = smgd_support::flat_jittered_grid<K::Point_3>(12, 5);
+  const auto np_a = GP::vertex_point_map(Archetype_point_map{&sm}).geom_traits(Archetype());
+
+  std::vector<vertex_descriptor> random_a, random_k;
+  SMGD::random_vertex_samples(sm, 6, std::back_inserter(random_a), GP::random_seed(3u).vertex_point_map(
+                                Archetype_point_map{&sm}).geom_traits(Archetype()));
+  SMGD::random_vertex_samples(sm, 6, std::back_inserter(random_k), GP::random_seed(3u));
+  ASSERT_EQ(random_a.size(), 6u);
+  EXPECT_EQ(random_a, random_k);
+
+  std::vector<vertex_descriptor> far_a, far_k;
+  SMGD::farthest_point_vertex_samples(sm, random_a, 14, std::back_inserter(far_a), np_a);
+  SMGD::farthest_point_vertex_samples(sm, random_k, 14, std::back_inserter(far_k));
+  ASSERT_EQ(far_a.size(), 8u);
+  EXPECT_EQ(far_a, far_k);
+  std::vector<vertex_descriptor> samples = random_a;
+  samples.insert(samples.end(), far_a.begin(), far_a.end());
+
+  std::vector<std::size_t> labels_a(num_vertices(sm)), labels_k(num_vertices(sm));
+  SMGD::geodesic_Voronoi_labelling(sm, samples, CGAL::make_property_map(labels_a), np_a);
+  SMGD::geodesic_Voronoi_labelling(sm, samples, CGAL::make_property_map(labels_k));
+  EXPECT_EQ(labels_a, labels_k);
+  EXPECT_EQ(std::set<std::size_t>(labels_a.begin(), labels_a.end()).size(), samples.size());
+
+  // the free function, output into a mesh of archetype points
+  typedef CGAL::Surface_mesh<Archetype::Point_3> Archetype_mesh;
+  Archetype_mesh out_a;
+  Surface_mesh out_k;
+  std::vector<std::size_t> sites_a(num_vertices(sm)), sites_k(num_vertices(sm));
+  const bool valid_a = SMGD::geodesic_Delaunay_triangulation(
+    sm, samples, out_a, GP::vertex_site_map(CGAL::make_property_map(sites_a))
+                          .number_of_iterations(10).vertex_point_map(Archetype_point_map{&sm}).geom_traits(Archetype()));
+  const bool valid_k = SMGD::geodesic_Delaunay_triangulation(
+    sm, samples, out_k, GP::vertex_site_map(CGAL::make_property_map(sites_k)).number_of_iterations(10));
+  EXPECT_EQ(valid_a, valid_k);
+  EXPECT_EQ(num_faces(out_a), num_faces(out_k));
+  EXPECT_GT(num_faces(out_a), 10u);
+  EXPECT_TRUE(valid_a);
+  EXPECT_EQ(sites_a, sites_k);
+  EXPECT_GE(num_vertices(out_a), samples.size());
+
+  // the class
+  SMGD::Geodesic_Delaunay_triangulation_3<Surface_mesh, Archetype_point_map, Archetype> dt_a(sm, np_a);
+  SMGD::Geodesic_Delaunay_triangulation_3<Surface_mesh> dt_k(sm);
+  dt_a.set_samples(std::vector<vertex_descriptor>(samples.begin(), samples.end() - 1));
+  dt_k.set_samples(std::vector<vertex_descriptor>(samples.begin(), samples.end() - 1));
+  dt_a.add_sample(samples.back());
+  dt_k.add_sample(samples.back());
+  EXPECT_EQ(dt_a.edges(), dt_k.edges());
+  EXPECT_EQ(dt_a.triangles(), dt_k.triangles());
+  EXPECT_EQ(dt_a.is_valid(), dt_k.is_valid());
+  EXPECT_EQ(dt_a.repair(), dt_k.repair());
+  const std::vector<double> la = dt_a.edge_lengths(), lk = dt_k.edge_lengths();
+  ASSERT_EQ(la.size(), lk.size());
+  for(std::size_t i = 0; i < la.size(); ++i) EXPECT_NEAR(la[i], lk[i], 1e-12) << i;
+  std::vector<std::vector<Archetype::Point_3> > lines;
+  dt_a.edge_polylines(std::back_inserter(lines));
+  EXPECT_EQ(lines.size(), la.size());
+  std::vector<Archetype::Point_3> line;
+  dt_a.edge_polyline(0, std::back_inserter(line));
+  EXPECT_EQ(line.size(), lines[0].size());
+  Archetype_mesh extracted;
+  EXPECT_EQ(dt_a.extract(extracted), dt_k.is_valid());
+  EXPECT_EQ(num_faces(extracted), dt_k.triangles().size());
+  std::vector<decltype(dt_a)::Voronoi_edge_piece> pieces_a;
+  std::vector<decltype(dt_k)::Voronoi_edge_piece> pieces_k;
+  dt_a.voronoi_edges(std::back_inserter(pieces_a));
+  dt_k.voronoi_edges(std::back_inserter(pieces_k));
+  ASSERT_EQ(pieces_a.size(), pieces_k.size());
+  EXPECT_GT(pieces_a.size(), 10u);
+  for(std::size_t i = 0; i < pieces_a.size(); ++i) {
+    EXPECT_EQ(pieces_a[i].first_sample, pieces_k[i].first_sample);
+    EXPECT_EQ(pieces_a[i].points.size(), pieces_k[i].points.size());
+  }
+  const auto far = dt_a.farthest_vertex();
+  EXPECT_EQ(far.first, dt_k.farthest_vertex().first);
+  EXPECT_GT(far.second, 0.);
 }
 
 } // namespace
