@@ -98,6 +98,7 @@ TEST_P(Repaired_dual, is_a_manifold_with_the_input_topology)
   ASSERT_TRUE(dt.is_valid()) << added << " samples added";
   EXPECT_TRUE(dt.cell_defects().empty());
   EXPECT_TRUE(dt.pair_defects().empty());
+  EXPECT_EQ(dt.number_of_filled_holes(), 0u);   // a valid labelling never needs the hole rule
   EXPECT_EQ(dt.number_of_samples(), c.samples + added);
   long chi = 0;
   std::size_t loops = 0;
@@ -258,6 +259,66 @@ TEST(Geodesic_Delaunay, flat_square_equals_the_2D_Delaunay_triangulation)
     const double r = std::sqrt(CGAL::squared_distance(c, p2[t[0]]));
     EXPECT_GT(nearest_other(c, t), r - h) << "triangle " << t[0] << " " << t[1] << " " << t[2] << " is not Delaunay";
   }
+}
+
+// ------------------------------------------------------------------ four cells, no three-label face
+
+// The rule for holes (four or more cells meeting without three-label faces) on a dual with a
+// hole: an octahedron without the two triangles around its edge {2, 5} (nor that pair), i.e.
+// cells 0, 5, 1, 2 meeting in a cycle with no triangle.  The rule must close it into a sphere
+// (chi 2, every edge in two opposite triangles), only when one closed star holds the four labels,
+// and never for a 3-cycle or a cycle through a border pair.  No vertex labelling of a sampled
+// mesh was found that needs it (see gd_fill_holes()): real duals must not use it.
+TEST(Geodesic_Delaunay, hole_rule_triangulates_the_cyclic_order)
+{
+  namespace I = SMGD::internal;
+  // 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z, faces outwards
+  const std::vector<I::GD_triangle> octahedron = {{{0, 2, 4}}, {{2, 1, 4}}, {{1, 3, 4}}, {{3, 0, 4}},
+                                                  {{2, 0, 5}}, {{1, 2, 5}}, {{3, 1, 5}}, {{0, 3, 5}}};
+  auto dual_without = [&](const std::vector<std::size_t>& removed, bool drop_pair_25) {
+    I::GD_dual d;
+    for(std::size_t f = 0; f < octahedron.size(); ++f)
+      if(std::find(removed.begin(), removed.end(), f) == removed.end()) d.triangles.push_back(octahedron[f]);
+    for(const I::GD_triangle& t : octahedron)
+      for(int k = 0; k < 3; ++k) d.pairs.push_back({{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}});
+    std::sort(d.pairs.begin(), d.pairs.end());
+    d.pairs.erase(std::unique(d.pairs.begin(), d.pairs.end()), d.pairs.end());
+    if(drop_pair_25) d.pairs.erase(std::find(d.pairs.begin(), d.pairs.end(), std::array<std::size_t, 2>{{2, 5}}));
+    d.pair_on_border.assign(d.pairs.size(), false);
+    return d;
+  };
+  const std::vector<std::vector<std::size_t> > star = {{0, 1, 2, 5}};
+
+  I::GD_dual d = dual_without({4, 5}, true);
+  ASSERT_EQ(d.triangles.size(), 6u);
+  EXPECT_EQ(I::gd_fill_holes(d, 6, star), 1u);
+  EXPECT_EQ(d.filled_holes, 1u);
+  ASSERT_EQ(d.triangles.size(), 8u);
+  const I::GD_soup_topology t = I::gd_analyse_triangles(6, d.triangles);
+  EXPECT_EQ(long(6) - long(t.edges.size()) + long(d.triangles.size()), 2);
+  EXPECT_EQ(t.edges.size(), 12u);
+  EXPECT_TRUE(t.border_loops.empty());
+  EXPECT_EQ(t.number_of_components, 1u);
+  for(std::size_t e = 0; e < t.edges.size(); ++e) {
+    EXPECT_EQ(t.edge_incidences[e], 2u) << t.edges[e][0] << "-" << t.edges[e][1];
+    EXPECT_TRUE(t.edge_manifold[e]) << "the fan is not oriented like its neighbours";
+  }
+  for(std::size_t v = 0; v < 6; ++v) EXPECT_TRUE(t.vertex_manifold[v] && t.ring_closed[v]) << v;
+  // the new triangles use the hole's labels only
+  for(std::size_t k = 6; k < 8; ++k)
+    for(std::size_t l : d.triangles[k]) EXPECT_TRUE(l == 0 || l == 1 || l == 2 || l == 5);
+
+  // not local: no closed star holds the four labels
+  I::GD_dual far = dual_without({4, 5}, true);
+  EXPECT_EQ(I::gd_fill_holes(far, 6, {{0, 1, 2, 3}}), 0u);
+  EXPECT_EQ(far.triangles.size(), 6u);
+  // a three-cycle is not this rule's
+  I::GD_dual three = dual_without({4}, false);
+  EXPECT_EQ(I::gd_fill_holes(three, 6, {{0, 1, 2, 3, 4, 5}}), 0u);
+  // a cycle through a border pair is a border of the dual, not a hole
+  I::GD_dual border = dual_without({4, 5}, true);
+  border.pair_on_border[border.pair_index(0, 5)] = true;
+  EXPECT_EQ(I::gd_fill_holes(border, 6, star), 0u);
 }
 
 // ------------------------------------------------------------------ exact edges

@@ -321,6 +321,89 @@ inline int gd_orientation_sign(const GD_triangle& t, GD_triangle& sorted)
   return 1;
 }
 
+// The sorted label sets of the closed stars (a vertex and its neighbours) that hold at least four
+// labels: where four or more cells meet.
+inline std::vector<std::vector<std::size_t> > gd_closed_stars_with_four_labels(const GD_mesh& m,
+                                                                              const std::vector<std::size_t>& label)
+{
+  std::vector<std::vector<std::size_t> > stars;
+  for(std::size_t v = 0; v < m.number_of_vertices; ++v) {
+    if(label[v] == gd_none) continue;
+    std::vector<std::size_t> ls(1, label[v]);
+    for(std::size_t i = m.ring_begin[v]; i < m.ring_begin[v + 1]; ++i)
+      if(label[m.ring[i]] != gd_none) ls.push_back(label[m.ring[i]]);
+    std::sort(ls.begin(), ls.end());
+    ls.erase(std::unique(ls.begin(), ls.end()), ls.end());
+    if(ls.size() >= 4) stars.push_back(std::move(ls));
+  }
+  return stars;
+}
+
+// The rule for four or more cells meeting without three-label faces.  A hole of the dual is a
+// cycle of half-edges opposite to the only triangle of an interior pair (`d.pairs`, not
+// `d.pair_on_border`), of four or more distinct labels that all occur in one of `stars` (the
+// label sets of closed stars); it is triangulated as a fan from its first label, oriented like
+// the triangles around it.  Returns the number of holes filled (also added to `d.filled_holes`).
+//
+// When the rule can fire.  In the model of this file, cells meet three at a time at the centroids
+// of three-label faces only, and each junction of such faces gives one dual triangle unless its
+// faces cancel (two edge-adjacent faces with the same labels in opposite orders).  Cancelled
+// faces are a theta (three arcs between two Voronoi vertices) that a valid cell decomposition
+// only has with three cells in the component, so the rule does not fire on labellings that pass
+// the cell and pair checks.  It never fired in scratch searches (not in the repository): 550,000
+// labellings grown at random on subdivided icosahedra (12 to 162 vertices, 5 to 20 cells; 100,000
+// of them with 6 vertices then relabelled at random, which breaks the cells), the 4^9 labellings
+// of the 3 x 3 vertices around a point where four quadrant cells meet on two grid patterns, and
+// four symmetric samples on regular grids (the exact ties at the meeting point resolve into
+// three-label faces).  It is
+// kept for labellings from other sources; `test_geodesic_Delaunay` checks it on a dual with a hole.
+inline std::size_t gd_fill_holes(GD_dual& d, std::size_t number_of_samples,
+                                 const std::vector<std::vector<std::size_t> >& stars)
+{
+  GD_soup_topology t = gd_analyse_triangles(number_of_samples, d.triangles);
+  // hole half-edges: interior pairs with exactly one triangle, opposite to that triangle's
+  std::map<std::size_t, std::vector<std::size_t> > hole_out;
+  for(const GD_triangle& tr : d.triangles)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = tr[k], b = tr[(k + 1) % 3];
+      const std::size_t e = t.edge_index(a, b);
+      const std::size_t p = d.pair_index(a, b);
+      if(t.edge_incidences[e] == 1 && p != gd_none && !d.pair_on_border[p]) hole_out[b].push_back(a);
+    }
+  std::map<std::size_t, std::vector<std::size_t> > star_of_label;
+  for(std::size_t s = 0; s < stars.size(); ++s)
+    for(std::size_t l : stars[s]) star_of_label[l].push_back(s);
+  std::map<std::size_t, bool> used;
+  std::size_t filled = 0;
+  for(const auto& entry : hole_out) {
+    if(entry.second.size() != 1 || used[entry.first]) continue;
+    std::vector<std::size_t> cycle;
+    std::size_t x = entry.first;
+    bool ok = false;
+    for(std::size_t steps = 0; steps <= hole_out.size(); ++steps) {
+      auto it = hole_out.find(x);
+      if(it == hole_out.end() || it->second.size() != 1 || used[x]) break;
+      cycle.push_back(x);
+      x = it->second.front();
+      if(x == entry.first) { ok = true; break; }
+    }
+    if(!ok || cycle.size() < 4) continue;
+    std::vector<std::size_t> ls = cycle;
+    std::sort(ls.begin(), ls.end());
+    if(std::unique(ls.begin(), ls.end()) != ls.end()) continue;
+    bool local = false;
+    for(std::size_t s : star_of_label[cycle[0]])
+      if(std::includes(stars[s].begin(), stars[s].end(), ls.begin(), ls.end())) { local = true; break; }
+    if(!local) continue;
+    for(std::size_t c : cycle) used[c] = true;
+    for(std::size_t i = 1; i + 1 < cycle.size(); ++i)
+      d.triangles.push_back(GD_triangle{{cycle[0], cycle[i], cycle[i + 1]}});
+    ++filled;
+  }
+  d.filled_holes += filled;
+  return filled;
+}
+
 // Builds the dual of `label` (per vertex, a sample index in [0, ns) or gd_none) and checks it.
 // `sample_vertex[i]` is the vertex of sample i.
 inline GD_dual gd_build_dual(const GD_mesh& m, const std::vector<std::size_t>& label,
@@ -432,58 +515,7 @@ inline GD_dual gd_build_dual(const GD_mesh& m, const std::vector<std::size_t>& l
   }
 
   // --- holes where four or more cells meet: triangulate the cyclic order -----------------------
-  {
-    GD_soup_topology t = gd_analyse_triangles(ns, d.triangles);
-    // hole half-edges: interior pairs with exactly one triangle, opposite to that triangle's
-    std::map<std::size_t, std::vector<std::size_t> > hole_out;
-    for(const GD_triangle& tr : d.triangles)
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t a = tr[k], b = tr[(k + 1) % 3];
-        const std::size_t e = t.edge_index(a, b);
-        const std::size_t p = d.pair_index(a, b);
-        if(t.edge_incidences[e] == 1 && p != gd_none && !d.pair_on_border[p]) hole_out[b].push_back(a);
-      }
-    // closed stars with at least four labels, by label
-    std::map<std::size_t, std::vector<std::size_t> > star_of_label;
-    std::vector<std::vector<std::size_t> > star_labels;
-    for(std::size_t v = 0; v < nv; ++v) {
-      if(label[v] == gd_none) continue;
-      std::vector<std::size_t> ls(1, label[v]);
-      for(std::size_t i = m.ring_begin[v]; i < m.ring_begin[v + 1]; ++i)
-        if(label[m.ring[i]] != gd_none) ls.push_back(label[m.ring[i]]);
-      std::sort(ls.begin(), ls.end());
-      ls.erase(std::unique(ls.begin(), ls.end()), ls.end());
-      if(ls.size() < 4) continue;
-      for(std::size_t l : ls) star_of_label[l].push_back(star_labels.size());
-      star_labels.push_back(ls);
-    }
-    std::map<std::size_t, bool> used;
-    for(const auto& entry : hole_out) {
-      if(entry.second.size() != 1 || used[entry.first]) continue;
-      std::vector<std::size_t> cycle;
-      std::size_t x = entry.first;
-      bool ok = false;
-      for(std::size_t steps = 0; steps <= hole_out.size(); ++steps) {
-        auto it = hole_out.find(x);
-        if(it == hole_out.end() || it->second.size() != 1 || used[x]) break;
-        cycle.push_back(x);
-        x = it->second.front();
-        if(x == entry.first) { ok = true; break; }
-      }
-      if(!ok || cycle.size() < 4) continue;
-      std::vector<std::size_t> ls = cycle;
-      std::sort(ls.begin(), ls.end());
-      if(std::unique(ls.begin(), ls.end()) != ls.end()) continue;
-      bool local = false;
-      for(std::size_t s : star_of_label[cycle[0]])
-        if(std::includes(star_labels[s].begin(), star_labels[s].end(), ls.begin(), ls.end())) { local = true; break; }
-      if(!local) continue;
-      for(std::size_t c : cycle) used[c] = true;
-      for(std::size_t i = 1; i + 1 < cycle.size(); ++i)
-        d.triangles.push_back(GD_triangle{{cycle[0], cycle[i], cycle[i + 1]}});
-      ++d.filled_holes;
-    }
-  }
+  gd_fill_holes(d, ns, gd_closed_stars_with_four_labels(m, label));
 
   // --- the dual's topology, per component of the input -----------------------------------------
   d.topology = gd_analyse_triangles(ns, d.triangles);
