@@ -5,7 +5,7 @@
 // the exact-geodesic benchmark with 600 to 10,000 random samples (by area,
 // seeded), in one process.
 //
-//   benchmark_geodesic_Delaunay [mesh...]
+//   benchmark_geodesic_Delaunay [--farthest-only] [mesh...]
 //
 // "ours" is the whole of Geodesic_Delaunay_triangulation_3::set_samples() and
 // is_valid() (construction of the intrinsic data included); "labelling only"
@@ -14,6 +14,8 @@
 // the dual and the checks add.  Also printed: the edge lengths (one bounded run
 // per sample) and the repair (rounds until valid), each timed once.
 // SMGD_BENCHMARK_REPEATS sets the repeats (default 3).
+// Last, farthest_point_vertex_samples() to 600 and 2000 samples from one random vertex (seed 1),
+// timed once each (the sampling alone, construction included); `--farthest-only` runs only that.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
@@ -44,12 +46,38 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// farthest-point sampling, timed once per sample count
+void farthest_point_sampling(const std::vector<std::string>& meshes)
+{
+  std::cout << "farthest_point_vertex_samples() from one random vertex (seed 1), one thread, timed once\n";
+  for(const std::string& name : meshes) {
+    Mesh mesh;
+    try {
+      smgd_support::read_mesh(name, mesh);
+    } catch(const std::exception& e) {
+      std::cout << "  " << name << ": skipped (" << e.what() << ")\n";
+      continue;
+    }
+    for(std::size_t n : {600, 2000}) {
+      std::vector<vertex_descriptor> samples;
+      const auto t0 = std::chrono::steady_clock::now();
+      SMGD::farthest_point_vertex_samples(mesh, n, std::back_inserter(samples), SMGD::parameters::random_seed(1u));
+      const double s = seconds_since(t0);
+      std::cout << "  " << name << " (" << num_vertices(mesh) << " vertices) -> " << samples.size()
+                << " samples: " << smgd_bench::format_seconds(s) << "\n";
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   std::vector<std::string> meshes(argv + 1, argv + argc);
+  const bool farthest_only = !meshes.empty() && meshes.front() == "--farthest-only";
+  if(farthest_only) meshes.erase(meshes.begin());
   if(meshes.empty()) meshes = {"bunny00", "armadillo", "refined_elephant"};
+  if(farthest_only) { farthest_point_sampling(meshes); return EXIT_SUCCESS; }
   const std::size_t repeats = smgd_bench::repeats_from_environment(3);
 
   smgd_bench::Comparison_table table("geodesic Voronoi labelling + Delaunay dual + validity (one thread)",
@@ -101,5 +129,6 @@ int main(int argc, char** argv)
     }
   }
   table.print(std::cout);
+  farthest_point_sampling(meshes);
   return EXIT_SUCCESS;
 }
