@@ -15,7 +15,8 @@
 // per sample) and the repair (rounds until valid), each timed once.
 // SMGD_BENCHMARK_REPEATS sets the repeats (default 3).
 // Last, farthest_point_vertex_samples() to 600 and 2000 samples from one random vertex (seed 1),
-// timed once each (the sampling alone, construction included); `--farthest-only` runs only that.
+// timed once each (the sampling alone, construction included; wall and process CPU time, which
+// is the figure to compare on a busy machine); `--farthest-only` runs only that.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
@@ -28,6 +29,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -61,10 +63,13 @@ void farthest_point_sampling(const std::vector<std::string>& meshes)
     for(std::size_t n : {600, 2000}) {
       std::vector<vertex_descriptor> samples;
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       SMGD::farthest_point_vertex_samples(mesh, n, std::back_inserter(samples), SMGD::parameters::random_seed(1u));
+      const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
       const double s = seconds_since(t0);
       std::cout << "  " << name << " (" << num_vertices(mesh) << " vertices) -> " << samples.size()
-                << " samples: " << smgd_bench::format_seconds(s) << "\n";
+                << " samples: " << smgd_bench::format_seconds(s) << " wall, " << smgd_bench::format_seconds(cpu)
+                << " CPU\n";
     }
   }
 }

@@ -39,6 +39,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 #include <utility>
@@ -111,9 +112,10 @@ struct GD_has_vertex_to_vertex_map
  * loops.  `repair()` inserts samples (the farthest vertex of each offending cell) until the dual
  * is valid.
  *
- * Samples added with `add_sample()` relabel only the vertices they can win: one propagation
- * from the new sample, bounded by the farthest distance of its component (plus one edge
- * length).  Results are computed lazily at the first query after a change.
+ * Samples added with `add_sample()` relabel only the vertices they win: one propagation from
+ * the new sample on the current distance field, whose windows stop wherever an older sample is
+ * no farther (about the cost of the new cell).  Results are computed lazily at the first query
+ * after a change.
  *
  * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
  * \tparam VertexPointMap a model of `ReadablePropertyMap` with key
@@ -262,7 +264,6 @@ public:
     m_mesh.build(m_vertices.size(), std::move(tris));
     m_distance.assign(m_vertices.size(), infinity());
     m_label.assign(m_vertices.size(), no_sample());
-    m_stamp.assign(m_vertices.size(), 0);
     m_farthest.resize(m_mesh.topology.number_of_components);
   }
 
@@ -621,6 +622,7 @@ private:
   void relabel_all()
   {
     m_dirty = true;
+    m_incremental_synced = false;
     std::fill(m_distance.begin(), m_distance.end(), infinity());
     std::fill(m_label.begin(), m_label.end(), no_sample());
     if(!m_samples.empty()) {
@@ -638,43 +640,30 @@ private:
     m_heaps_valid = false;   // the farthest-vertex heaps are rebuilt when first needed
   }
 
-  // one propagation from the new sample, bounded by the farthest distance of its component plus
-  // the longest edge: every vertex it wins is reached, and so are the vertices of the faces its
-  // paths cross, hence a walk over reached 1-rings finds them all
+  // One incremental run from the new sample on the current field (a second engine on the same
+  // intrinsic mesh, whose vertex distances and labels are ours): its windows are pruned wherever
+  // an older sample is no farther, so it costs about the new cell.  The field is copied into the
+  // engine only after a relabelling from scratch (O(V)).
   void relabel_from(std::size_t s)
   {
     m_dirty = true;
     const std::size_t vi = m_sample_index[s];
-    const std::size_t c = m_mesh.topology.component[vi];
-    if(c == internal::gd_none) {   // isolated vertex
-      m_distance[vi] = 0; m_label[vi] = s;
-      return;
+    if(m_distance[vi] == 0) return;   // the vertex of another sample: nothing to win
+    if(!m_incremental) {
+      m_incremental.reset(new internal::Xin_Wang_propagation(m_geodesics.engine().mesh()));
+      m_incremental_synced = false;
     }
-    const std::size_t top = top_of(c);
-    const double radius = (top == internal::gd_none) ? 0. : m_distance[top];
-    if(!(radius > 0) && m_distance[vi] == 0) return;   // nothing to win
-    m_geodesics.clear_sources();
-    m_geodesics.add_source(m_vertices[vi]);
-    if(std::isfinite(radius)) m_geodesics.set_max_distance(FT(radius + 2 * m_longest_edge));
-    m_geodesics.propagate();
-    ++m_current_stamp;
-    std::vector<std::size_t> stack(1, vi);
-    m_stamp[vi] = m_current_stamp;
-    while(!stack.empty()) {
-      const std::size_t v = stack.back();
-      stack.pop_back();
-      const double d = CGAL::to_double(m_geodesics.distance(m_vertices[v]));
-      if(d < m_distance[v] || v == vi) {
-        m_distance[v] = (v == vi) ? 0. : d;
-        m_label[v] = s;
-        push(v);
-      }
-      for(std::size_t k = m_mesh.ring_begin[v]; k < m_mesh.ring_begin[v + 1]; ++k) {
-        const std::size_t w = m_mesh.ring[k];
-        if(m_stamp[w] == m_current_stamp) continue;
-        m_stamp[w] = m_current_stamp;
-        if(std::isfinite(CGAL::to_double(m_geodesics.distance(m_vertices[w])))) stack.push_back(w);
-      }
+    if(!m_incremental_synced) {
+      std::vector<internal::Index> l(m_label.size());
+      for(std::size_t i = 0; i < l.size(); ++i)
+        l[i] = (m_label[i] == no_sample()) ? internal::null_index : internal::Index(m_label[i]);
+      m_incremental->set_vertex_field(m_distance, l);
+      m_incremental_synced = true;
+    }
+    for(internal::Index v : m_incremental->add_vertex_source_incrementally(internal::Index(vi), internal::Index(s))) {
+      m_distance[v] = m_incremental->distance(v);
+      m_label[v] = s;
+      push(v);
     }
   }
 
@@ -793,8 +782,8 @@ private:
   std::vector<std::size_t> m_label;
   std::vector<Heap> m_farthest;
   bool m_heaps_valid = false;
-  std::vector<std::uint32_t> m_stamp;
-  std::uint32_t m_current_stamp = 0;
+  std::unique_ptr<internal::Xin_Wang_propagation> m_incremental;   // created by the first add_sample()
+  bool m_incremental_synced = false;   // its field is ours
 
   bool m_dirty = true;
   internal::GD_dual m_dual;

@@ -145,8 +145,8 @@ OutputIterator random_vertex_samples(const TriangleMesh& tm, std::size_t number_
  * `number_of_samples`; writes the added samples to `out`, in order.
  *
  * A component without samples is served first (its vertices are infinitely far).  Each new
- * sample costs one propagation bounded by the current farthest distance
- * (`Geodesic_Delaunay_triangulation_3::add_sample()`).  With no initial sample, the first is a
+ * sample costs one propagation that stops where older samples are nearer, about the cost of
+ * its Voronoi cell (`Geodesic_Delaunay_triangulation_3::add_sample()`).  With no initial sample, the first is a
  * random vertex (by area, see `random_vertex_samples()`).
  *
  * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`

@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -208,6 +209,75 @@ public:
     mark_source_faces();
     for(const Face_source& fs : m_face_sources) seed_face_source(fs);
 
+    run_queue();
+    if(m_keep_windows) index_windows_by_halfedge();
+    m_dirty = false;
+  }
+
+  /// Incremental runs: `set_vertex_field()` gives every vertex a distance and a label (those of a
+  /// set of sources propagated before, by any means); `add_vertex_source_incrementally()` adds a
+  /// vertex source to them and propagates it only where it is nearer.  The field's distances are
+  /// lengths of real paths, so they are valid bounds for the vertex filters, which prune a
+  /// window of the new source wherever an older source is no farther: the run costs about the
+  /// new source's cell.  A vertex whose shortest path from the new source is shorter than its
+  /// old distance keeps, at every point of that path, the new source strictly nearer, so no
+  /// filter prunes the path: the result is the field of all the sources (labels may differ at
+  /// exact ties).  No windows are kept; radius and targets are not used.
+  void set_vertex_field(const std::vector<double>& distance, const std::vector<Index>& label)
+  {
+    if(distance.size() != m_dist.size() || label.size() != m_label.size())
+      throw std::invalid_argument("exact geodesics: the vertex field does not match the mesh");
+    reset_results();
+    m_vertex_sources.clear();
+    m_face_sources.clear();
+    m_targets.clear();
+    m_max_distance = infinity;
+    m_keep_windows = false;
+    for(std::size_t v = 0; v < m_dist.size(); ++v) {
+      m_dist[v] = distance[v];
+      m_label[v] = label[v];
+      if(m_dist[v] < infinity) m_touched_vertices.push_back(Index(v));   // reset by the next full run
+    }
+    m_field_stamp.assign(m_dist.size(), 0);
+    m_field_run = 0;
+    m_field_valid = true;
+    m_dirty = true;   // a full propagate() starts afresh
+  }
+
+  /// adds vertex source `v` to the field (see `set_vertex_field()`) and returns the vertices
+  /// whose distance decreased
+  const std::vector<Index>& add_vertex_source_incrementally(Index v, Index label)
+  {
+    if(!m_field_valid) throw std::logic_error("exact geodesics: no vertex field to add a source to");
+    if(v >= m_mesh.number_of_vertices())
+      throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
+    // the scratch of the last run, not the distances
+    for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
+    m_touched_halfedges.clear();
+    m_windows.clear();
+    m_free.clear();
+    m_kept.clear();
+    m_queue = decltype(m_queue)();
+    m_buckets.clear();
+    m_bucket_current = 0;
+    m_bucket_width = std::max(m_bucket_factor * m_mesh.mean_edge_length(), 1e-300);
+    m_live = 0;
+    m_stats = Statistics();
+    m_improved.clear();
+    if(++m_field_run == 0) { std::fill(m_field_stamp.begin(), m_field_stamp.end(), 0); m_field_run = 1; }
+    m_vertex_sources.emplace_back(v, label);
+    m_incremental = true;
+    relax_vertex(v, 0., label, null_index);
+    push_vertex_event(v, 0.);
+    run_queue();
+    m_incremental = false;
+    return m_improved;
+  }
+
+private:
+  // the main loop of a run, from the queued events
+  void run_queue()
+  {
     double stop_key = infinity;
     Target_tracker targets(m_targets);
     if(m_algorithm == BUCKETED) run_buckets(targets, stop_key);
@@ -257,9 +327,9 @@ public:
       }
     }
     m_stop_key = stop_key;
-    if(m_keep_windows) index_windows_by_halfedge();
-    m_dirty = false;
   }
+
+public:
 
   bool is_up_to_date() const { return !m_dirty; }
 
@@ -335,6 +405,7 @@ private:
 
   void reset_results()
   {
+    m_field_valid = false;
     for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
     if(!m_vertex_parent.empty())
       for(Index v : m_touched_vertices) m_vertex_parent[v] = null_index;
@@ -498,6 +569,7 @@ private:
   {
     if(!(d < m_dist[v])) return false;
     if(m_dist[v] == infinity) m_touched_vertices.push_back(v);
+    if(m_incremental && m_field_stamp[v] != m_field_run) { m_field_stamp[v] = m_field_run; m_improved.push_back(v); }
     m_dist[v] = d;
     m_label[v] = label;
     if(m_keep_windows) {
@@ -1157,6 +1229,11 @@ private:
   double m_stop_key = infinity;
   bool m_keep_windows = false;
   bool m_dirty = true;
+  // incremental runs (set_vertex_field())
+  bool m_field_valid = false, m_incremental = false;
+  std::vector<std::uint32_t> m_field_stamp;
+  std::uint32_t m_field_run = 0;
+  std::vector<Index> m_improved;
 
   std::vector<double> m_dist;
   std::vector<Index> m_label;
