@@ -21,8 +21,8 @@
 //   --delaunay        the dual mesh, in any format CGAL writes (by extension)
 //   --delaunay-edges  one exact geodesic polyline a line, "x y z" triples
 //   --voronoi-edges   the Voronoi boundary, one polyline a line and a face:
-//                     points on the exact geodesic bisectors (where the exact
-//                     nearest sample changes), see DT::voronoi_edges()
+//                     points on the exact geodesic bisectors (hyperbola arcs of
+//                     the windows' pseudo-sources), see DT::voronoi_edges()
 // Summary on stdout as key=value pairs.  Errors: one line on stderr, exit 2
 // for a usage error, 1 for bad input; no output file is written then.
 

@@ -511,9 +511,11 @@ TEST(Geodesic_Delaunay, free_function_and_Polyhedron)
 
 namespace {
 
-// Voronoi edges: every point is equidistant from its two samples (1e-9
-// relative, the tolerance of the SMSP comparison) and no sample is nearer;
-// checked with one single-source SMSP per sample, independent of our code.
+// Voronoi edges: complete (every cut mesh edge crossed, pieces ending only on face edges or in
+// threes where three cells meet, no sub-triangle left out), and every point equidistant from its
+// two samples (1e-9 relative, the tolerance of the SMSP comparison; the tracer locates points to
+// rounding, its meeting points to 1e-13) with no sample nearer; checked with one single-source
+// SMSP per sample, independent of our code.
 TEST(Geodesic_Delaunay, voronoi_edge_points_are_equidistant)
 {
   for(const char* name : {"knot1", "mech-holes-shark"}) {
@@ -528,18 +530,60 @@ TEST(Geodesic_Delaunay, voronoi_edge_points_are_equidistant)
     std::vector<DT::Voronoi_edge_piece> pieces;
     dt.voronoi_edges(std::back_inserter(pieces));
     ASSERT_GT(pieces.size(), 25u) << name;
-    // faces whose corners lie in 2 cells give one piece, in 3 cells three; some
-    // are left out where a point could not be located exactly (a third cell
-    // between the corners, or no small triangle around a meeting point):
-    // measured 10% on knot1, 9% on mech-holes-shark; fail beyond 15%
-    std::size_t expected = 0;
-    for(auto f : faces(m)) {
-      std::set<std::size_t> cells;
-      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) cells.insert(dt.label(v));
-      expected += cells.size() == 2 ? 1 : (cells.size() == 3 ? 3 : 0);
+    // complete: every mesh edge between two cells is crossed by a piece (a point of a piece of
+    // one of its faces lies on it), and in every face with three cells at its corners, three
+    // pieces of the three pairs meet at one point (1e-9 in barycentric weights: the tolerance the
+    // tracer chains with; distinct crossings are at least 1/64 of the face apart)
+    auto same = [](const DT::Geodesic_distances::Face_location& a, const DT::Geodesic_distances::Face_location& b) {
+      for(int k = 0; k < 3; ++k) if(std::abs(a.second[k] - b.second[k]) > 1e-9) return false;
+      return true;
+    };
+    std::map<face_descriptor, std::vector<std::size_t> > by_face;
+    for(std::size_t k = 0; k < pieces.size(); ++k) by_face[pieces[k].points.front().first].push_back(k);
+    std::size_t cut_edges = 0, crossed = 0;
+    for(auto e : edges(m)) {
+      const auto h = halfedge(e, m);
+      if(dt.label(source(h, m)) == dt.label(target(h, m))) continue;
+      ++cut_edges;
+      bool found = false;
+      for(auto g : {h, opposite(h, m)}) {
+        if(is_border(g, m) || found) continue;
+        const face_descriptor f = face(g, m);
+        // the corner of f opposite the edge
+        int opp = 0;
+        auto k = halfedge(f, m);
+        for(int i = 0; i < 3; ++i, k = next(k, m))
+          if(source(k, m) != source(g, m) && source(k, m) != target(g, m)) opp = i;
+        for(std::size_t pk : by_face[f])
+          for(const auto& loc : pieces[pk].points) found = found || loc.second[opp] == 0;
+      }
+      crossed += found;
     }
-    EXPECT_GE(double(pieces.size()), 0.85 * double(expected)) << name << ": " << pieces.size() << " of " << expected;
-    std::cout << name << ": " << pieces.size() << " Voronoi edge pieces of " << expected << " possible\n";
+    // pieces end on the edges of their face or where three cells meet: an end inside the face
+    // is the end of exactly three pieces, of three different pairs
+    std::size_t inner_ends = 0, bad_ends = 0;
+    for(const auto& entry : by_face) {
+      const std::vector<std::size_t>& ps = entry.second;
+      for(std::size_t i : ps)
+        for(const auto& x : {pieces[i].points.front(), pieces[i].points.back()}) {
+          if(x.second[0] == 0 || x.second[1] == 0 || x.second[2] == 0) continue;
+          ++inner_ends;
+          std::set<std::pair<std::size_t, std::size_t> > pairs;
+          std::size_t ends = 0;
+          for(std::size_t j : ps)
+            for(const auto& y : {pieces[j].points.front(), pieces[j].points.back()})
+              if(same(x, y)) { ++ends; pairs.insert(std::make_pair(pieces[j].first_sample, pieces[j].second_sample)); }
+          if(ends != 3 || pairs.size() != 3) ++bad_ends;
+        }
+    }
+    std::cout << name << ": " << pieces.size() << " Voronoi edge pieces; " << crossed << " of " << cut_edges
+              << " cut mesh edges crossed; " << inner_ends / 3 << " three-cell points, " << bad_ends
+              << " other inner ends; " << dt.number_of_unresolved_voronoi_regions() << " unresolved\n";
+    EXPECT_GT(cut_edges, 300u) << name;
+    EXPECT_EQ(crossed, cut_edges) << name;
+    EXPECT_GT(inner_ends, 3 * 20u) << name;   // about two per sample
+    EXPECT_EQ(bad_ends, 0u) << name;
+    EXPECT_EQ(dt.number_of_unresolved_voronoi_regions(), 0u) << name;
 
     std::vector<std::unique_ptr<SMSP> > single;
     for(vertex_descriptor v : s) {

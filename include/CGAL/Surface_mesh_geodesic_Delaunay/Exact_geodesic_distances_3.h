@@ -357,6 +357,9 @@ public:
 #ifndef DOXYGEN_RUNNING
   // not documented: the internal propagation and its counters, for tests and benchmarks
   const internal::Xin_Wang_propagation& engine() const { return *m_engine; }
+  // the engine's index of face f; `prepare_point_queries()` runs the propagation with windows
+  internal::Index face_index(face_descriptor f) const { return internal::Index(checked_face_index(f)); }
+  void prepare_point_queries() { run(true); }
   const internal::Xin_Wang_propagation::Statistics& statistics() const { return m_engine->statistics(); }
 #endif
 

@@ -568,11 +568,19 @@ public:
 
   /*!
    * writes the Voronoi edges, face by face, to `out` (value type `Voronoi_edge_piece`).
-   * Every point lies on the exact geodesic bisector of its two samples: it is where
-   * the exact nearest sample changes along a segment of its face, found by bisection
-   * on the distance field of the windows.  A face whose corners belong to three cells
-   * gives three pieces that meet where the three cells meet.  Faces whose corners
-   * are all in one cell give nothing (a cell boundary that enters and leaves a face
+   *
+   * The edges are computed on the exact distance field of the windows: inside a face, the
+   * distance is the lower envelope of the (pseudo-)sources unfolded into its plane, and the
+   * Voronoi edge between two cells is a chain of hyperbola arcs, where the nearest sources of the
+   * two cells tie.  Every point of a piece lies on these arcs (to rounding, found by bisection on
+   * the field, not interpolated): it is equidistant from its two samples and no other sample is
+   * nearer.  Sampling: each face whose corners are in several cells is cut into 16 triangles, and
+   * a piece has a point on every edge of them that it crosses (chords of at most a quarter of
+   * the face), halved again where a third cell comes between (up to 1/64 of the face).
+   *
+   * Every mesh edge whose ends have different labels is crossed by a piece; in a face whose
+   * corners are in three cells, the three pieces meet at the point where the cells meet.  A face
+   * whose corners are all in one cell gives nothing (a cell boundary that enters and leaves a face
    * through the same edge is not seen).
    */
   template <class OutputIterator>
@@ -581,17 +589,9 @@ public:
     typedef typename Geodesic_distances::Face_location Location;
     m_geodesics.clear_sources();
     m_geodesics.add_sources(m_samples);
-    Geodesic_distances& g = m_geodesics;
-    auto query = [&g](face_descriptor f, const std::array<double, 3>& w) {
-      return g.distance_and_nearest_source(Location(f, {{FT(w[0]), FT(w[1]), FT(w[2])}})).second;
-    };
-    const TriangleMesh& tm = m_tm;
-    auto corner_label = [&g, &tm](face_descriptor f, int i) {
-      auto h = halfedge(f, tm);
-      for(int k = 0; k < i; ++k) h = next(h, tm);
-      return g.nearest_source(source(h, tm));
-    };
-    internal::Voronoi_edge_tracer<face_descriptor, decltype(query), decltype(corner_label)> tracer{query, corner_label};
+    m_geodesics.prepare_point_queries();
+    Voronoi_field field{m_tm, m_geodesics, m_geodesics.engine()};
+    internal::Voronoi_edge_tracer<face_descriptor, Voronoi_field> tracer{field};
     std::vector<typename decltype(tracer)::Piece> pieces;
     for(face_descriptor f : faces(m_tm)) {
       pieces.clear();
@@ -602,14 +602,54 @@ public:
         *out++ = out_piece;
       }
     }
+    m_voronoi_unresolved = tracer.unresolved;
     return out;
   }
+
+#ifndef DOXYGEN_RUNNING
+  // the sub-triangles left out by the last voronoi_edges() (see internal/Geodesic_Voronoi_edges.h)
+  std::size_t number_of_unresolved_voronoi_regions() const { return m_voronoi_unresolved; }
+#endif
 
   /// the exact geodesic distances object (its sources change with every call of this class)
   Geodesic_distances& geodesic_distances() { return m_geodesics; }
 
 private:
   static double infinity() { return std::numeric_limits<double>::infinity(); }
+
+  // the exact distance field of the samples, read from the engine's windows (voronoi_edges())
+  struct Voronoi_field
+  {
+    const TriangleMesh& tm;
+    Geodesic_distances& geodesics;
+    const internal::Xin_Wang_propagation& engine;
+
+    std::size_t label(face_descriptor f, const std::array<double, 3>& w) const
+    {
+      const internal::Index l = engine.point_distance(geodesics.face_index(f), w.data()).second;
+      return l == internal::null_index ? no_sample() : std::size_t(l);
+    }
+    std::size_t corner_label(face_descriptor f, int i) const
+    {
+      auto h = halfedge(f, tm);
+      for(int k = 0; k < i; ++k) h = next(h, tm);
+      return geodesics.nearest_source(source(h, tm));
+    }
+    void frame(face_descriptor f, double& L, double& ax, double& ay) const
+    {
+      const internal::Index h = 3 * geodesics.face_index(f);
+      L = engine.mesh().length(h);
+      ax = engine.mesh().apex_x(h);
+      ay = engine.mesh().apex_y(h);
+    }
+    bool pseudo_source(face_descriptor f, const std::array<double, 3>& w, std::size_t label,
+                       double& x, double& y, double& sigma) const
+    {
+      const auto p = engine.nearest_pseudo_source_of_label(geodesics.face_index(f), w.data(), internal::Index(label));
+      x = p.x; y = p.y; sigma = p.sigma;
+      return sigma < infinity();
+    }
+  };
 
   std::size_t checked_index(vertex_descriptor v) const
   {
@@ -793,6 +833,7 @@ private:
   std::vector<Component_report> m_components;
   std::vector<FT> m_lengths;
   bool m_lengths_valid = false;
+  std::size_t m_voronoi_unresolved = 0;
 };
 
 } // namespace Surface_mesh_geodesic_Delaunay

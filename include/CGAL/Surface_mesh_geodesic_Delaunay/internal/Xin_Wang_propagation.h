@@ -351,6 +351,41 @@ public:
     return std::make_pair(b.dist, b.label);
   }
 
+  /// A (pseudo-)source as seen from face `f`: its image (x, y) unfolded into the frame of
+  /// halfedge 3f (corner 0 at (0,0), corner 1 at (length(3f),0), corner 2 at the apex) and its
+  /// distance `sigma`: it offers sigma + |p - (x, y)| at the points p of its cone.
+  struct Face_pseudo_source { double x = 0, y = 0, sigma = infinity; Index label = null_index; };
+
+  /// the nearest (pseudo-)source of label `label` at the point with weights `w` of face `f`
+  /// (`sigma` infinite if no window of that label covers the point); needs kept windows
+  Face_pseudo_source nearest_pseudo_source_of_label(Index f, const double w[3], Index label) const
+  {
+    const Best b = best_at_face_point_if(f, w, [label](Index l) { return l == label; });
+    Face_pseudo_source r;
+    if(b.via == Best::NONE) return r;
+    r.label = b.label;
+    if(b.via == Best::VERTEX) {
+      for(int i = 0; i < 3; ++i)
+        if(m_mesh.source(3 * f + Index(i)) == b.element) {
+          const double wt[3] = {i == 0 ? 1. : 0., i == 1 ? 1. : 0., i == 2 ? 1. : 0.};
+          face_point_in_frame(f, wt, 3 * f, r.x, r.y);
+        }
+      r.sigma = m_dist[b.element];
+    } else if(b.via == Best::SOURCE) {
+      face_source_in_face(m_face_sources[b.element], f, r.x, r.y);
+      r.sigma = 0;
+    } else {
+      // the window's image, from the frame of its halfedge (a rigid motion: through the
+      // barycentric weights, which are affine)
+      const Window& win = m_windows[b.element];
+      double wt[3];
+      barycentric_in_face(f, win.halfedge, win.sx, win.sy, wt);
+      face_point_in_frame(f, wt, 3 * f, r.x, r.y);
+      r.sigma = win.sigma;
+    }
+    return r;
+  }
+
   /// the shortest path from the face point back to its nearest source (first
   /// element: the query point, last: the source); needs kept windows
   std::vector<Surface_point> trace_back(Index f, const double w[3]) const
@@ -1045,6 +1080,13 @@ private:
 
   Best best_at_face_point(Index f, const double w[3]) const
   {
+    return best_at_face_point_if(f, w, [](Index) { return true; });
+  }
+
+  // the same among the (pseudo-)sources whose label passes `keep`
+  template <class Keep>
+  Best best_at_face_point_if(Index f, const double w[3], const Keep& keep) const
+  {
     if(!windows_kept())
       throw std::logic_error("exact geodesics: point queries need a propagation that keeps its windows");
     if(f >= m_mesh.number_of_faces())
@@ -1057,7 +1099,7 @@ private:
     for(int i = 0; i < 3; ++i) {
       const Index v = m_mesh.source(3 * f + Index(i));
       const double d = m_dist[v] + hyp(px - cx[i], py - cy[i]);
-      if(d < best.dist) { best.dist = d; best.label = m_label[v]; best.via = Best::VERTEX; best.element = v; }
+      if(d < best.dist && keep(m_label[v])) { best.dist = d; best.label = m_label[v]; best.via = Best::VERTEX; best.element = v; }
     }
     // sources inside this face (or on its edges, seen from this face)
     for(std::size_t k = 0; k < m_face_sources.size(); ++k) {
@@ -1065,7 +1107,7 @@ private:
       double sx, sy;
       if(!face_source_in_face(fs, f, sx, sy)) continue;
       const double d = hyp(px - sx, py - sy);
-      if(d < best.dist) { best.dist = d; best.label = fs.label; best.via = Best::SOURCE; best.element = Index(k); }
+      if(d < best.dist && keep(fs.label)) { best.dist = d; best.label = fs.label; best.via = Best::SOURCE; best.element = Index(k); }
     }
     for(int i = 0; i < 3; ++i) {
       const Index h = 3 * f + Index(i);
@@ -1075,6 +1117,7 @@ private:
       if(t == 0) continue;
       for(Index k = m_halfedge_window_begin[t - 1]; k < m_halfedge_window_begin[t]; ++k) {
         const Window& win = m_windows[m_halfedge_windows[k]];
+        if(!keep(win.label)) continue;
         const double den = qy - win.sy;
         if(!(den > 0)) continue;
         const double x = win.sx + (qx - win.sx) * (-win.sy) / den;  // crossing of the edge
