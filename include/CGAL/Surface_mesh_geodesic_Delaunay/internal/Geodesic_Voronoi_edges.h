@@ -43,7 +43,9 @@ namespace internal {
 // The sampling.  Each face whose corners are not all in one cell is cut into
 // `subdivisions`^2 = 16 similar triangles (marching triangles): a Voronoi edge has a point on
 // every sub-triangle edge it crosses, so its chords are at most a quarter of the face long and
-// a piece has 2 to 9 points per face.  A sub-triangle whose edges meet a third cell between their
+// a piece has 2 to 9 points per face; then a point of the arc is inserted in the middle of every
+// chord that strays from the arc by more than `chord_tolerance` = 1e-3 of the face's longest edge
+// (recursively, up to 6 times).  A sub-triangle whose edges meet a third cell between their
 // ends, or whose three-cell point is not found inside it, is halved again, up to
 // `max_refinement` times (1/64 of the face); what is still not resolved is left out and counted
 // in `unresolved`.  A cell boundary that enters and leaves a face through the same edge, or a
@@ -74,6 +76,7 @@ struct Voronoi_edge_tracer
   int subdivisions = 4;      // the face is cut into subdivisions^2 triangles
   int max_refinement = 4;    // halvings of an unresolved sub-triangle
   int bisection_steps = 60;
+  double chord_tolerance = 1e-3;   // of the face's longest edge: largest gap between a chord and its arc
   mutable std::size_t unresolved = 0;   // sub-triangles left out
 
   std::size_t query(Face f, const Weights& w) const { return field.label(f, w); }
@@ -291,9 +294,62 @@ struct Voronoi_edge_tracer
         }
         std::reverse(line.begin(), line.end());
       }
-      *out++ = Piece{seed.a, seed.b, f, std::move(line)};
+      std::vector<Weights> fine(1, line.front());
+      for(std::size_t k = 1; k < line.size(); ++k) refine(f, seed.a, seed.b, line[k - 1], line[k], 0, fine);
+      *out++ = Piece{seed.a, seed.b, f, std::move(fine)};
     }
     return out;
+  }
+
+  // Adds the points of the arc of cells (a, b) from p to q (both on it), p excluded: where the
+  // chord pq strays more than `chord_tolerance` x the face's longest edge from the arc (measured
+  // along the chord's perpendicular bisector, whose crossing of the arc is found by bisection),
+  // that crossing is inserted and both halves are refined, up to 6 times.
+  void refine(Face f, std::size_t a, std::size_t b, const Weights& p, const Weights& q, int depth,
+              std::vector<Weights>& out) const
+  {
+    if(depth < 6) {
+      double L, ax, ay;
+      field.frame(f, L, ax, ay);
+      auto to_xy = [&](const Weights& w, double& x, double& y) { x = w[1] * L + w[2] * ax; y = w[2] * ay; };
+      auto to_weights = [&](double x, double y) {
+        const double w2 = y / ay, w1 = (x - w2 * ax) / L;
+        return Weights{{1 - w1 - w2, w1, w2}};
+      };
+      const double size = std::max(L, std::max(std::sqrt(ax * ax + ay * ay), std::sqrt((ax - L) * (ax - L) + ay * ay)));
+      double px, py, qx, qy;
+      to_xy(p, px, py);
+      to_xy(q, qx, qy);
+      const double mx = (px + qx) / 2, my = (py + qy) / 2, nx = -(qy - py) / 2, ny = (qx - px) / 2;
+      const double half = std::sqrt(nx * nx + ny * ny);
+      if(L > 0 && ay > 0 && half > chord_tolerance * size) {
+        // the perpendicular bisector, as long as the chord, clipped to the face
+        Weights e0 = to_weights(mx - nx, my - ny), e1 = to_weights(mx + nx, my + ny);
+        const Weights m = to_weights(mx, my);
+        auto clip = [&m](Weights& e) {   // move e towards m until it is in the face
+          double t = 1;
+          for(int k = 0; k < 3; ++k) if(e[k] < 0) t = std::min(t, m[k] / (m[k] - e[k]));
+          e = lerp(m, e, t);
+          for(double& x : e) x = std::max(x, 0.);
+        };
+        clip(e0);
+        clip(e1);
+        const std::size_t l0 = query(f, e0), l1 = query(f, e1);
+        if((l0 == a && l1 == b) || (l0 == b && l1 == a)) {
+          std::size_t other;
+          Weights past;
+          const Weights x = bisect(f, e0, e1, l0, other, past);
+          double xx, xy;
+          to_xy(x, xx, xy);
+          if(other == l1 && std::hypot(xx - mx, xy - my) > chord_tolerance * size) {
+            refine(f, a, b, p, x, depth + 1, out);
+            refine(f, a, b, x, q, depth + 1, out);
+            return;
+          }
+        }
+      }
+    }
+    out.push_back(q);
   }
 
   // Where cells l[0], l[1], l[2] meet in sub-triangle t (c: the switches on its border):
