@@ -367,14 +367,19 @@ TEST(Geodesic_Delaunay, edge_lengths_and_polylines_are_geodesic)
 
 TEST(Geodesic_Voronoi, adding_samples_equals_relabelling_from_scratch)
 {
-  for(const std::string name : {"mech-holes-shark", "blobby_3cc"}) {
+  // (add_sample() is one incremental engine run on the current field: the old distances prune
+  // the new source's windows; 300 samples on knot1 (genus 1), 290 of them added one by one,
+  // exercise that pruning at every scale)
+  struct Case { std::string name; std::size_t total, first; };
+  for(const Case& c : {Case{"mech-holes-shark", 60, 20}, Case{"blobby_3cc", 60, 20}, Case{"knot1", 300, 10}}) {
+    const std::string& name = c.name;
     const Mesh& m = cached_mesh(name);
     const double diag = bbox_diagonal(m);
-    std::vector<vertex_descriptor> s = random_samples(m, 60, 29);
-    const std::vector<vertex_descriptor> first(s.begin(), s.begin() + 20);
+    std::vector<vertex_descriptor> s = random_samples(m, c.total, 29);
+    const std::vector<vertex_descriptor> first(s.begin(), s.begin() + std::ptrdiff_t(c.first));
     DT incremental(m), scratch(m);
     incremental.set_samples(first);
-    incremental.add_samples(std::vector<vertex_descriptor>(s.begin() + 20, s.end()));
+    incremental.add_samples(std::vector<vertex_descriptor>(s.begin() + std::ptrdiff_t(c.first), s.end()));
     scratch.set_samples(s);
     std::size_t differ = 0;
     for(vertex_descriptor v : vertices(m)) {
