@@ -345,18 +345,23 @@ inline std::vector<std::vector<std::size_t> > gd_closed_stars_with_four_labels(c
 // label sets of closed stars); it is triangulated as a fan from its first label, oriented like
 // the triangles around it.  Returns the number of holes filled (also added to `d.filled_holes`).
 //
-// When the rule can fire.  In the model of this file, cells meet three at a time at the centroids
-// of three-label faces only, and each junction of such faces gives one dual triangle unless its
-// faces cancel (two edge-adjacent faces with the same labels in opposite orders).  Cancelled
-// faces are a theta (three arcs between two Voronoi vertices) that a valid cell decomposition
-// only has with three cells in the component, so the rule does not fire on labellings that pass
-// the cell and pair checks.  It never fired in scratch searches (not in the repository): 550,000
-// labellings grown at random on subdivided icosahedra (12 to 162 vertices, 5 to 20 cells; 100,000
-// of them with 6 vertices then relabelled at random, which breaks the cells), the 4^9 labellings
-// of the 3 x 3 vertices around a point where four quadrant cells meet on two grid patterns, and
-// four symmetric samples on regular grids (the exact ties at the meeting point resolve into
-// three-label faces).  It is
-// kept for labellings from other sources; `test_geodesic_Delaunay` checks it on a dual with a hole.
+// When the rule can fire.  In the model of this file, the boundary of an interior pair (a, b) is
+// a chain of cut edges through faces with labels {a, b} only, whose ends are three-label faces;
+// every junction of such faces gives one dual triangle unless it cancels (two edge-adjacent
+// faces with the same labels in opposite orders, e.g. (a, c, b) and (c, a, b) across an a-c
+// edge).  So a pair with one triangle needs a cancelled junction, or an arc from a junction back
+// to itself (a cell enclosed by two others: a dual vertex of degree 2, invalid).  And the a-c
+// edge shared by cancelled faces is a boundary arc of (a, c) from one of them to the other:
+// either (a, c) has another arc (a pair defect) or no other junction (a Delaunay edge in no
+// triangle, which makes the component invalid).  Hence the rule does not fire on a labelling
+// whose dual is valid (in components of more than three samples).  It
+// never fired either in scratch searches (not in the repository): 550,000 labellings grown at
+// random on subdivided icosahedra (12 to 162 vertices, 5 to 20 cells; 100,000 of them with 6
+// vertices then relabelled at random, which breaks the cells), the 4^9 labellings of the 3 x 3
+// vertices around a point where four quadrant cells meet on two grid patterns, and four
+// symmetric samples on regular grids (the exact ties at the meeting point resolve into
+// three-label faces).  It is kept for other labellings; `test_geodesic_Delaunay` checks it on
+// a dual with a hole.
 inline std::size_t gd_fill_holes(GD_dual& d, std::size_t number_of_samples,
                                  const std::vector<std::vector<std::size_t> >& stars)
 {
