@@ -38,6 +38,8 @@ option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_WITH_OPENMP
 option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_TESTS "Build the tests (with BUILD_TESTING)" ${SMGD_TOP_LEVEL})
 option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES "Build the examples and the demo target" ${SMGD_TOP_LEVEL})
 option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_BENCHMARKS "Build the benchmarks (never run by ctest)" ${SMGD_TOP_LEVEL})
+option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_FUZZERS
+       "Build the libFuzzer target of the command-line parsing (needs clang) and the fuzz target" OFF)
 option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_DOC "Define the doc target (needs doxygen)" ${SMGD_TOP_LEVEL})
 option(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_WARNINGS_AS_ERRORS
        "Compile the project's own programs with -Werror (in addition to -Wall -Wextra)" ${SMGD_TOP_LEVEL})

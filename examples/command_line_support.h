@@ -14,12 +14,16 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +57,27 @@ inline double parse_double(const std::string& s, const std::string& what)
   if(s.empty() || errno != 0 || end == s.c_str() || *end != '\0' || !std::isfinite(v))
     throw Usage_error(what + ": '" + s + "' is not a finite number");
   return v;
+}
+
+/// CGAL 5.5's PLY reader dereferences a null element when a `property` line
+/// comes before any `element` line (found by the fuzz target): check the
+/// header's structure before handing the file to it.
+inline void check_ply_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool element = false;
+  for(std::size_t n = 0; std::getline(in, line) && n < 100000; ++n) {
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string keyword;
+    ls >> keyword;
+    if(n == 0 && keyword != "ply") return;  // not PLY: CGAL's readers decide
+    if(keyword == "end_header") return;
+    if(keyword == "element") element = true;
+    if(keyword == "property" && !element)
+      throw Input_error("cannot read '" + path + "' (malformed PLY header: a property before any element)");
+  }
 }
 
 /// What `read_triangle_mesh()` may change in the file's polygons.
@@ -118,6 +143,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   probe.close();
   std::vector<Point> points;
   polygons.clear();
+  check_ply_header(path);
   bool read = false;
   try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
   if(!read) throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
@@ -139,12 +165,26 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
         throw Input_error("face " + std::to_string(j) + " of '" + path + "' refers to vertex " +
                           std::to_string(i) + ", which does not exist");
   }
+  // CGAL 5.5's orient_polygon_soup() loops forever on a polygon that uses a vertex twice (found
+  // by the corpus run): the repair removes such polygons, the file-order reading refuses them
+  auto refuse_repeated_vertices = [&]() {
+    for(std::size_t j = 0; j < polygons.size(); ++j) {
+      std::vector<std::size_t> sorted = polygons[j];
+      std::sort(sorted.begin(), sorted.end());
+      const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+      if(twice != sorted.end())
+        throw Input_error("face " + std::to_string(j) + " of '" + path + "' uses vertex " +
+                          std::to_string(*twice) + " twice");
+    }
+  };
   Read_report report;
+  if(!policy.repair) refuse_repeated_vertices();
   if(policy.repair) {
     report.points_before_repair = points.size();
     report.polygons_before_repair = polygons.size();
     PMP::repair_polygon_soup(points, polygons);
     if(polygons.empty()) throw Input_error("'" + path + "' has no face left after removing degenerate faces");
+    refuse_repeated_vertices();
     const std::vector<std::vector<std::size_t> > before = polygons;
     const std::size_t points_before = points.size();
     // false when points had to be duplicated (non-manifold vertices or edges)
@@ -192,6 +232,78 @@ void read_triangle_mesh_in_file_order(const std::string& path, Mesh& mesh,
   policy.triangulate_polygons = false;
   read_triangle_mesh(path, mesh, polygons, policy);
 }
+
+/// Reads a sources list (one source a line: `v I` for vertex I, `f I b0 b1 b2` for face I
+/// with barycentric weights in the file's vertex order of the face; `#` starts a comment)
+/// from `in`; `name` names it in messages.  Vertex sources go to `vertex_sources` and face
+/// sources are returned; `is_vertex` records the kinds in the order given.  Vertex and face
+/// numbers are those of the file (`polygons` as `read_triangle_mesh()` returns them).
+template <class Face_location, class Mesh>
+std::vector<Face_location>
+read_sources(std::istream& in, const std::string& name, const Mesh& mesh,
+             const std::vector<std::vector<std::size_t> >& polygons,
+             std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>& vertex_sources,
+             std::vector<bool>& is_vertex)
+{
+  const auto vertex_index = get(CGAL::vertex_index, mesh);
+  std::vector<Face_location> faces_out;
+  std::string line;
+  std::size_t line_no = 0;
+  while(std::getline(in, line)) {
+    ++line_no;
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    std::string kind;
+    if(!(ls >> kind)) continue;
+    const std::string where = name + ", line " + std::to_string(line_no);
+    std::vector<std::string> tok;
+    std::string t;
+    while(ls >> t) tok.push_back(t);
+    if(kind == "v") {
+      if(tok.size() != 1) throw Input_error(where + ": expected 'v I'");
+      const unsigned long long i = parse_unsigned(tok[0], where);
+      if(i >= num_vertices(mesh))
+        throw Input_error(where + ": vertex " + tok[0] + " is out of range (the mesh has " +
+                          std::to_string(num_vertices(mesh)) + " vertices)");
+      vertex_sources.push_back(*std::next(vertices(mesh).begin(), std::ptrdiff_t(i)));
+      is_vertex.push_back(true);
+    } else if(kind == "f") {
+      if(tok.size() != 4) throw Input_error(where + ": expected 'f I b0 b1 b2'");
+      const unsigned long long f = parse_unsigned(tok[0], where);
+      if(f >= polygons.size())
+        throw Input_error(where + ": face " + tok[0] + " is out of range (the mesh has " +
+                          std::to_string(polygons.size()) + " faces)");
+      if(polygons[f].size() != 3)
+        throw Input_error(where + ": face " + tok[0] + " has " + std::to_string(polygons[f].size()) +
+                          " vertices (it was triangulated on reading): face sources need a triangle");
+      std::array<double, 3> b;
+      for(int k = 0; k < 3; ++k) b[k] = parse_double(tok[k + 1], where);
+      if(b[0] < 0 || b[1] < 0 || b[2] < 0 || std::abs(b[0] + b[1] + b[2] - 1) > 1e-9)
+        throw Input_error(where + ": barycentric weights must be non-negative and sum to 1");
+      // the weights follow the file's vertex order of the face; ours follow
+      // source(halfedge(f)), target(halfedge(f)), target(next(halfedge(f)))
+      const typename boost::graph_traits<Mesh>::face_descriptor fd =
+        *std::next(faces(mesh).begin(), std::ptrdiff_t(f));
+      const auto h = halfedge(fd, mesh);
+      const std::array<std::size_t, 3> c = {{std::size_t(get(vertex_index, source(h, mesh))),
+                                             std::size_t(get(vertex_index, target(h, mesh))),
+                                             std::size_t(get(vertex_index, target(next(h, mesh), mesh)))}};
+      std::array<double, 3> w = {{0, 0, 0}};
+      for(int k = 0; k < 3; ++k)
+        for(int j = 0; j < 3; ++j)
+          if(polygons[f][j] == c[k]) w[k] = b[j];
+      b = w;
+      faces_out.push_back(Face_location(fd, b));
+      is_vertex.push_back(false);
+    } else {
+      throw Input_error(where + ": a source line starts with 'v' or 'f', not '" + kind + "'");
+    }
+  }
+  if(is_vertex.empty()) throw Input_error("the " + name + " lists no source");
+  return faces_out;
+}
+
 
 /// a temporary name beside `path`, keeping its extension (CGAL's writers pick the format by it)
 inline std::string temporary_name(const std::string& path)

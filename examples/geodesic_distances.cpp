@@ -62,60 +62,8 @@ std::vector<Geodesics::Face_location> read_sources_file(const std::string& path,
 {
   std::ifstream in(path);
   if(!in) throw Input_error("cannot open the sources file '" + path + "'");
-  std::vector<Geodesics::Face_location> faces_out;
-  std::string line;
-  std::size_t line_no = 0;
-  while(std::getline(in, line)) {
-    ++line_no;
-    const std::size_t hash = line.find('#');
-    if(hash != std::string::npos) line.erase(hash);
-    std::istringstream ls(line);
-    std::string kind;
-    if(!(ls >> kind)) continue;
-    const std::string where = "sources file '" + path + "', line " + std::to_string(line_no);
-    std::vector<std::string> tok;
-    std::string t;
-    while(ls >> t) tok.push_back(t);
-    if(kind == "v") {
-      if(tok.size() != 1) throw Input_error(where + ": expected 'v I'");
-      const unsigned long long i = parse_unsigned(tok[0], where);
-      if(i >= num_vertices(mesh))
-        throw Input_error(where + ": vertex " + tok[0] + " is out of range (the mesh has " +
-                          std::to_string(num_vertices(mesh)) + " vertices)");
-      vertex_sources.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
-      is_vertex.push_back(true);
-    } else if(kind == "f") {
-      if(tok.size() != 4) throw Input_error(where + ": expected 'f I b0 b1 b2'");
-      const unsigned long long f = parse_unsigned(tok[0], where);
-      if(f >= polygons.size())
-        throw Input_error(where + ": face " + tok[0] + " is out of range (the mesh has " +
-                          std::to_string(polygons.size()) + " faces)");
-      if(polygons[f].size() != 3)
-        throw Input_error(where + ": face " + tok[0] + " has " + std::to_string(polygons[f].size()) +
-                          " vertices (it was triangulated on reading): face sources need a triangle");
-      std::array<double, 3> b;
-      for(int k = 0; k < 3; ++k) b[k] = parse_double(tok[k + 1], where);
-      if(b[0] < 0 || b[1] < 0 || b[2] < 0 || std::abs(b[0] + b[1] + b[2] - 1) > 1e-9)
-        throw Input_error(where + ": barycentric weights must be non-negative and sum to 1");
-      // the weights follow the file's vertex order of the face; ours follow
-      // source(halfedge(f)), target(halfedge(f)), target(next(halfedge(f)))
-      const Mesh::Face_index fd{Mesh::size_type(f)};
-      const auto h = halfedge(fd, mesh);
-      const std::array<std::size_t, 3> c = {{std::size_t(source(h, mesh)), std::size_t(target(h, mesh)),
-                                             std::size_t(target(next(h, mesh), mesh))}};
-      std::array<double, 3> w = {{0, 0, 0}};
-      for(int k = 0; k < 3; ++k)
-        for(int j = 0; j < 3; ++j)
-          if(polygons[f][j] == c[k]) w[k] = b[j];
-      b = w;
-      faces_out.push_back(Geodesics::Face_location(fd, b));
-      is_vertex.push_back(false);
-    } else {
-      throw Input_error(where + ": a source line starts with 'v' or 'f', not '" + kind + "'");
-    }
-  }
-  if(is_vertex.empty()) throw Input_error("the sources file '" + path + "' lists no source");
-  return faces_out;
+  return smgd_cli::read_sources<Geodesics::Face_location>(in, "sources file '" + path + "'", mesh, polygons,
+                                                          vertex_sources, is_vertex);
 }
 
 } // namespace

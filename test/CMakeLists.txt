@@ -173,7 +173,7 @@ if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
                      -DCHECK=$<TARGET_FILE:corpus_check>
                      -DFILES=${corpus_dir}/files.txt -DSHARD=${shard} -DSHARDS=${corpus_shards}
                      -DWORK=${corpus_dir}/work${shard} -DREPORT=${corpus_dir}/shard${shard}.tsv
-                     -DTIMEOUT=300
+                     -DTIMEOUT=120
                      -P "${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.cmake")
     set_tests_properties(corpus.shard${shard} PROPERTIES LABELS "corpus" TIMEOUT 1800)
     list(APPEND corpus_reports "${corpus_dir}/shard${shard}.tsv")
@@ -183,4 +183,40 @@ if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_EXAMPLES)
            COMMAND "${CMAKE_COMMAND}" "-DREPORTS=${corpus_reports_arg}" -DOUTPUT=${corpus_dir}/REPORT.md
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/corpus/merge_report.cmake")
   set_tests_properties(corpus.report PROPERTIES LABELS "corpus" DEPENDS "corpus.shard0;corpus.shard1")
+endif()
+
+# --- fuzzing the command-line programs' parsing (test/fuzz/fuzz_command_line_input.cpp) ------------
+# Normal build: the fuzz entry point with a main() that replays the seeds and the regression
+# inputs (crashes the fuzzer found), as a test.  With CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_FUZZERS
+# (a clang build, e.g. cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+# -DCGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_FUZZERS=ON -DCGAL_SURFACE_MESH_GEODESIC_DELAUNAY_WITH_OPENMP=OFF):
+# the libFuzzer binary, and `cmake --build build-fuzz --target fuzz` runs it for
+# SMGD_FUZZ_SECONDS (default 300) from the seeds; crashes land in build-fuzz/test/fuzz_artifacts.
+file(GLOB fuzz_inputs "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*")
+list(SORT fuzz_inputs)
+if(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_BUILD_FUZZERS needs clang (libFuzzer): "
+                        "configure a separate build with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  smgd_add_program(fuzz_command_line_input fuzz/fuzz_command_line_input.cpp)
+  target_compile_definitions(fuzz_command_line_input PRIVATE SMGD_LIBFUZZER)
+  target_compile_options(fuzz_command_line_input PRIVATE -fsanitize=fuzzer,address,undefined -O1 -g)
+  target_link_options(fuzz_command_line_input PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(SMGD_FUZZ_SECONDS 300 CACHE STRING "How long the fuzz target runs")
+  set(fuzz_work "${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus")
+  set(fuzz_artifacts "${CMAKE_CURRENT_BINARY_DIR}/fuzz_artifacts/")
+  add_custom_target(fuzz
+                    COMMAND "${CMAKE_COMMAND}" -E make_directory "${fuzz_work}" "${fuzz_artifacts}"
+                    COMMAND fuzz_command_line_input -max_total_time=${SMGD_FUZZ_SECONDS} -timeout=30
+                            -rss_limit_mb=4096 -artifact_prefix=${fuzz_artifacts}
+                            "${fuzz_work}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds"
+                    DEPENDS fuzz_command_line_input
+                    COMMENT "fuzzing the command-line parsing for ${SMGD_FUZZ_SECONDS} s"
+                    USES_TERMINAL VERBATIM)
+else()
+  smgd_add_program(fuzz_replay fuzz/fuzz_command_line_input.cpp)
+  add_test(NAME fuzz.replay_seeds_and_regressions COMMAND fuzz_replay ${fuzz_inputs})
+  set_tests_properties(fuzz.replay_seeds_and_regressions PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs")
 endif()

@@ -22,5 +22,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_Delaunay_triangulation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_Voronoi_labelling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/Isotropic_simplification_result.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 
 #endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_H

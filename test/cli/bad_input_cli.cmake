@@ -87,6 +87,14 @@ file(WRITE "${WORK}/quad_face_source.txt" "f 0 0.25 0.25 0.5\n")
 run_case(quad_face_source "${DISTANCES}" geodesic_distances error "need a triangle" "${D}"
          "${DATA}/cross_quad.off" --sources "${WORK}/quad_face_source.txt" --output "${D}")
 
+# --- a polygon that uses a vertex twice (CGAL 5.5's orientation loops forever on it) -------------
+file(WRITE "${WORK}/repeated.off" "OFF\n5 1 0\n0 0 0\n2 0 0\n2 2 0\n1 1 0\n0 2 0\n7 0 1 3 2 4 3 0\n")
+run_case(repeated_vertex_d "${DISTANCES}" geodesic_distances error "uses vertex [0-9]+ twice" "${D}"
+         "${WORK}/repeated.off" --source-vertices 0 --output "${D}")
+# the repair splits it into polygons that do not
+run_case(repeated_vertex_s "${SIMPLIFY}" isotropic_simplification ok "repaired" "${S}" "${WORK}/repeated.off" "${S}" --vertices 4)
+check(repeated_vertex_s simplification "${WORK}/repeated.off" "${S}")
+
 # --- non-manifold: two tetrahedra sharing a vertex ---------------------------------------------
 # isotropic_simplification splits the vertex (a new mesh is written anyway); geodesic_distances
 # must keep the file's numbering and refuses
