@@ -21,4 +21,10 @@ cmake --build build-sanitize -j2 --target test_foundation test_exact_geodesic te
 # halt_on_error: the first report fails the test; detect_leaks: LeakSanitizer too
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir build-sanitize --output-on-failure -j2 -L "unit|cli"
+# Left out here too: the comparisons with SMSP at 1000 and 2000 sources.  Under the sanitizers
+# SMSP itself (header code, instrumented with ours) and its single-source confirmations take
+# minutes per case (measured: cow 1000 face sources 70 s, mech-holes-shark 1000 face sources
+# over 10 min); the same code of ours runs sanitized with 100 sources and in the simplification
+# tests, and unsanitized at 1000 and 2000 sources in the normal build.
+ctest --test-dir build-sanitize --output-on-failure -j2 -L "unit|cli" \
+      -E "Against_SMSP\.distances_and_labels/.*_(1000|2000)_"
