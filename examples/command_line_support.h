@@ -44,7 +44,8 @@ inline unsigned long long parse_unsigned(const std::string& s, const std::string
   errno = 0;
   char* end = nullptr;
   const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if(errno != 0 || end == s.c_str() || *end != '\0')
+  // the whole string: a NUL inside it (possible in a file's token) is not the end
+  if(errno != 0 || end == s.c_str() || end != s.c_str() + s.size())
     throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
   return v;
 }
@@ -54,7 +55,7 @@ inline double parse_double(const std::string& s, const std::string& what)
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if(s.empty() || errno != 0 || end == s.c_str() || *end != '\0' || !std::isfinite(v))
+  if(s.empty() || errno != 0 || end == s.c_str() || end != s.c_str() + s.size() || !std::isfinite(v))
     throw Usage_error(what + ": '" + s + "' is not a finite number");
   return v;
 }

@@ -81,7 +81,15 @@ void fuzz_mesh_file(const std::uint8_t* data, std::size_t size, const char* exte
     } catch(const smgd_cli::Input_error&) {
       continue;  // a clear refusal is a correct answer
     }
-    require(CGAL::is_valid_polygon_mesh(mesh) && CGAL::is_triangle_mesh(mesh), "an invalid mesh was accepted");
+    {
+      // the file-order reading keeps isolated points (as unreachable vertices): judge the rest
+      Mesh faces_only = mesh;
+      for(auto v : vertices(faces_only))
+        if(faces_only.is_isolated(v)) faces_only.remove_vertex(v);
+      faces_only.collect_garbage();
+      require(CGAL::is_valid_polygon_mesh(faces_only) && CGAL::is_triangle_mesh(faces_only),
+              "an invalid mesh was accepted");
+    }
     try {
       exercise_mesh(mesh);
     } catch(const std::invalid_argument&) {
