@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -37,9 +38,16 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 /// bad input or unwritable output (exit 1)
 struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
+// A number is its digits and nothing else: strtoull/strtod would also skip
+// leading white space and take a sign, which a token never has.
+inline bool starts_like_a_number(const std::string& s)
+{
+  return !s.empty() && !std::isspace(static_cast<unsigned char>(s[0]));
+}
+
 inline unsigned long long parse_unsigned(const std::string& s, const std::string& what)
 {
-  if(s.empty() || s[0] == '-' || s[0] == '+')
+  if(!starts_like_a_number(s) || s[0] == '-' || s[0] == '+')
     throw Usage_error(what + ": '" + s + "' is not a non-negative integer");
   errno = 0;
   char* end = nullptr;
@@ -55,7 +63,7 @@ inline double parse_double(const std::string& s, const std::string& what)
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if(s.empty() || errno != 0 || end == s.c_str() || end != s.c_str() + s.size() || !std::isfinite(v))
+  if(!starts_like_a_number(s) || errno != 0 || end == s.c_str() || end != s.c_str() + s.size() || !std::isfinite(v))
     throw Usage_error(what + ": '" + s + "' is not a finite number");
   return v;
 }

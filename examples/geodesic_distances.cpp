@@ -127,6 +127,9 @@ int main(int argc, char** argv)
       std::stringstream ss(source_list);
       std::string item;
       while(std::getline(ss, item, ',')) {
+        // "1, 2" is a list a person types: blanks around an item are allowed
+        const std::size_t first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+        item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
         const unsigned long long i = parse_unsigned(item, "--source-vertices");
         if(i >= num_vertices(mesh))
           throw Input_error("--source-vertices: vertex " + item + " is out of range (the mesh has " +

@@ -218,5 +218,6 @@ else()
   smgd_add_program(fuzz_replay fuzz/fuzz_command_line_input.cpp)
   add_test(NAME fuzz.replay_seeds_and_regressions COMMAND fuzz_replay ${fuzz_inputs})
   set_tests_properties(fuzz.replay_seeds_and_regressions PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs")
+                       PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs"
+                       TIMEOUT 300)  # every input takes well under a second; a hang must fail
 endif()

@@ -687,4 +687,47 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
   }
 }
 
+// Two faces glued along all three edges (a pillow).  With a needle the two
+// sharp corners form a cone of total angle ~4 w; a window passing it winds
+// ~pi / (4 w) times, so a zero-height pillow (w = 0, found by the fuzzer) ran
+// forever.  Below 1e-4 rad the faces count as degenerate (paths along edges);
+// above it the propagation runs and stays exact.  Expected distances: the
+// pillow is flat, so they are the edge lengths.
+TEST(Exact_geodesics, pillows_of_needles_and_caps_end_with_edge_distances)
+{
+  namespace I = SMGD::internal;
+  typedef I::Xin_Wang_propagation P;
+  struct Pillow { double w; bool cap; };
+  for(const Pillow pillow : {Pillow{1e-10, false}, Pillow{1e-8, false}, Pillow{4e-5, false}, Pillow{1e-2, false},
+                             Pillow{0., true}}) {
+    Mesh m;
+    // cap: the third corner on the long edge (zero height, angles 0, 0, pi)
+    const vertex_descriptor a = m.add_vertex(K::Point_3(0, 0, 0));
+    const vertex_descriptor b = m.add_vertex(pillow.cap ? K::Point_3(2, 0, 0) : K::Point_3(1, -pillow.w, 0));
+    const vertex_descriptor c = m.add_vertex(pillow.cap ? K::Point_3(1, 0, 0) : K::Point_3(1, pillow.w, 0));
+    m.add_face(a, b, c);
+    m.add_face(a, c, b);
+    ASSERT_EQ(m.number_of_faces(), 2u);
+    I::Intrinsic_mesh im;
+    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
+                            [&](Mesh::Halfedge_index h) {
+                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+                            }, im);
+    const vertex_descriptor corner[3] = {a, b, c};
+    for(P::Algorithm algorithm : {P::ICH, P::EDGE_BATCHED, P::BUCKETED}) {
+      for(int s = 0; s < 3; ++s) {
+        P p(im);
+        p.set_algorithm(algorithm);
+        p.add_vertex_source(I::Index(std::size_t(corner[s])), 0);
+        p.propagate();
+        for(int t = 0; t < 3; ++t) {
+          const double expected = std::sqrt(CGAL::squared_distance(m.point(corner[s]), m.point(corner[t])));
+          EXPECT_NEAR(p.distance(I::Index(std::size_t(corner[t]))), expected, 1e-12)
+            << "w " << pillow.w << " cap " << pillow.cap << " algorithm " << int(algorithm) << " from " << s << " to " << t;
+        }
+      }
+    }
+  }
+}
+
 } // namespace

@@ -75,12 +75,23 @@ if(inside EQUAL 0 OR outside EQUAL 0)
   fail("radius: ${inside} vertices inside, ${outside} outside")
 endif()
 
+# blanks around the items of a typed list are allowed; inside a number they are not
+run(spaced_list ok "" "${elephant}" --source-vertices " 3, 1000 " --output "${WORK}/spaced.txt")
+file(STRINGS "${WORK}/spaced.txt" lines)
+list(GET lines 3 line3)
+if(NOT line3 MATCHES "^0 0$")
+  fail("spaced_list: vertex 3 is source 0 at distance 0, got '${line3}'")
+endif()
+
 # --- bad input: refused, nothing written --------------------------------------------------------
 set(out_file "${WORK}/must_not_exist.txt")
 run(missing_file error "cannot open" "${WORK}/nope.off" --source-vertices 1 --output "${out_file}")
 run(no_sources error "exactly one of" "${elephant}" --output "${out_file}")
 run(two_modes error "exactly one of" "${elephant}" --source-vertices 1 --random-sources 3 --output "${out_file}")
 run(bad_number error "not a non-negative integer" "${elephant}" --random-sources 1x --output "${out_file}")
+run(space_in_number error "not a non-negative integer" "${elephant}" --source-vertices "1 2" --output "${out_file}")
+run(plus_sign error "not a non-negative integer" "${elephant}" --source-vertices 1,+2 --output "${out_file}")
+run(spaced_radius error "finite number" "${elephant}" --source-vertices 1 --max-distance " 0.5" --output "${out_file}")
 run(negative error "not a non-negative integer" "${elephant}" --source-vertices -4 --output "${out_file}")
 run(vertex_out_of_range error "out of range" "${elephant}" --source-vertices 1,2775 --output "${out_file}")
 run(too_many_random error "only 2775 vertices" "${elephant}" --random-sources 5000 --output "${out_file}")

@@ -216,6 +216,8 @@ private:
       x = nx; y = ny;
       if(!was_upper && upper(x, y)) ++turns;
     }
+    // is the sum below `eps` (tiny)?
+    bool below(double eps) const { return turns == 0 && x > 0 && y >= 0 && y < eps * x; }
     // is the angle of (x, y), in the upper half-plane, larger than `eps` (tiny)?
     static bool upper_exceeds(double x, double y, double eps) { return x > 0 ? y > eps * x : true; }
     // is the sum larger than k pi (1 + 1e-12), for k = 1 or 2?
@@ -285,6 +287,23 @@ private:
     for(std::size_t v = 0; v <= m_nv; ++v) { acc += m_out_begin[v]; m_out_begin[v] = acc; }  // ends
     m_out.resize(nh);
     for(std::size_t h = nh; h-- > 0; ) m_out[--m_out_begin[m_he[h].source]] = Index(h);
+
+    // An interior vertex of (almost) no total angle is a cone so sharp that a
+    // window passing it winds around it about pi / angle times, each turn one
+    // face crossing (a pillow of two zero-height faces: forever).  Its faces
+    // are treated as degenerate: paths reach across them through their
+    // vertices only.  1e-4 rad keeps the winding under ~3e4 crossings; such a
+    // spike is narrower than 1e-5 rad, a defect rather than a shape.
+    bool sharp_cone = false;
+    for(std::size_t v = 0; v < m_nv; ++v)
+      if(!(m_vflags[v] & BORDER) && m_out_begin[v] != m_out_begin[v + 1] && angles[v].below(1e-4)) {
+        sharp_cone = true;
+        for(Index k = m_out_begin[v]; k < m_out_begin[v + 1]; ++k) m_degenerate_face[face(m_out[k])] = 1;
+      }
+    if(sharp_cone)
+      for(std::size_t f = 0; f < nf; ++f)
+        if(m_degenerate_face[f])
+          for(int i = 0; i < 3; ++i) m_vflags[m_he[3 * f + i].source] |= SADDLE;
 
     for(std::size_t v = 0; v < m_nv; ++v) {
       if(m_out_begin[v] == m_out_begin[v + 1]) { m_vflags[v] |= ISOLATED; continue; }
