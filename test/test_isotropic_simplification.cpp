@@ -8,6 +8,7 @@
 
 #include <smgd_support/data.h>
 #include <smgd_support/smsp_sources.h>
+#include <smgd_support/topology.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
@@ -52,28 +53,7 @@ const Mesh& cached_mesh(const std::string& name)
   return it->second;
 }
 
-// per connected component (in the order of the smallest vertex index): Euler characteristic
-// and number of border loops
-std::vector<std::pair<long, std::size_t> > component_topology(const Mesh& m)
-{
-  std::vector<std::size_t> fcc(num_faces(m));
-  const std::size_t nc = CGAL::Polygon_mesh_processing::connected_components(m, CGAL::make_property_map(fcc));
-  std::vector<long> v(nc, 0), e(nc, 0), f(nc, 0);
-  std::vector<std::size_t> loops(nc, 0);
-  std::vector<std::size_t> vc(num_vertices(m), nc);
-  for(auto fd : faces(m))
-    for(auto vd : CGAL::vertices_around_face(halfedge(fd, m), m)) vc[std::size_t(vd)] = fcc[std::size_t(fd)];
-  for(auto vd : vertices(m)) if(vc[std::size_t(vd)] < nc) ++v[vc[std::size_t(vd)]];
-  for(auto ed : edges(m)) ++e[vc[std::size_t(source(halfedge(ed, m), m))]];
-  for(auto fd : faces(m)) ++f[fcc[std::size_t(fd)]];
-  std::vector<Mesh::Halfedge_index> cycles;
-  CGAL::Polygon_mesh_processing::extract_boundary_cycles(m, std::back_inserter(cycles));
-  for(auto h : cycles) ++loops[vc[std::size_t(source(h, m))]];
-  std::vector<std::pair<long, std::size_t> > out;
-  for(std::size_t c = 0; c < nc; ++c) out.emplace_back(v[c] - e[c] + f[c], loops[c]);
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using smgd_support::component_topology;
 
 struct Topology_case { std::string mesh; std::size_t vertices; };
 

@@ -18,6 +18,8 @@
 
 #include "../../examples/command_line_support.h"
 
+#include <smgd_support/topology.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Surface_mesh.h>
@@ -40,44 +42,6 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 struct Check_failure : std::runtime_error { using std::runtime_error::runtime_error; };
 
 // (Euler characteristic, border loops) of every connected component, sorted
-std::vector<std::pair<long, long> > component_topology(Mesh& mesh)
-{
-  auto component = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:corpus_component", 0).first;
-  const std::size_t n = CGAL::Polygon_mesh_processing::connected_components(mesh, component);
-  std::vector<long> v(n, 0), e(n, 0), f(n, 0), loops(n, 0);
-  std::vector<bool> vertex_seen(num_vertices(mesh), false), halfedge_seen(num_halfedges(mesh), false);
-  for(Mesh::Face_index fd : faces(mesh)) {
-    const std::size_t c = component[fd];
-    ++f[c];
-    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(halfedge(fd, mesh), mesh)) {
-      if(!vertex_seen[target(h, mesh)]) { vertex_seen[target(h, mesh)] = true; ++v[c]; }
-      const Mesh::Halfedge_index o = opposite(h, mesh);
-      if(is_border(o, mesh)) {
-        ++e[c];
-        if(!halfedge_seen[o]) {  // a new border loop: mark it whole
-          ++loops[c];
-          for(Mesh::Halfedge_index b : CGAL::halfedges_around_face(o, mesh)) halfedge_seen[b] = true;
-        }
-      } else if(h < o) {
-        ++e[c];
-      }
-    }
-  }
-  std::vector<std::pair<long, long> > out;
-  for(std::size_t c = 0; c < n; ++c) out.emplace_back(v[c] - e[c] + f[c], loops[c]);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string describe(const std::vector<std::pair<long, long> >& t)
-{
-  std::ostringstream s;
-  s << t.size() << " components (chi, border loops):";
-  for(std::size_t i = 0; i < t.size() && i < 6; ++i) s << " (" << t[i].first << "," << t[i].second << ")";
-  if(t.size() > 6) s << " ...";
-  return s.str();
-}
-
 void check_simplification(const std::string& input, const std::string& output)
 {
   Mesh in;
@@ -101,10 +65,11 @@ void check_simplification(const std::string& input, const std::string& output)
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, out_polygons, out);
   for(Mesh::Vertex_index v : vertices(out))
     if(is_isolated(v, out)) throw Check_failure("the output has an isolated vertex");
-  const auto t_in = component_topology(in);
-  const auto t_out = component_topology(out);
+  const auto t_in = smgd_support::component_topology(in);
+  const auto t_out = smgd_support::component_topology(out);
   if(t_in != t_out)
-    throw Check_failure("topology changed: input " + describe(t_in) + ", output " + describe(t_out));
+    throw Check_failure("topology changed: input " + smgd_support::describe_topology(t_in) + ", output " +
+                        smgd_support::describe_topology(t_out));
   std::cout << "ok vertices=" << num_vertices(out) << " faces=" << num_faces(out) << " components=" << t_out.size()
             << "\n";
 }
