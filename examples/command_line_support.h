@@ -68,11 +68,30 @@ inline double parse_double(const std::string& s, const std::string& what)
   return v;
 }
 
-/// CGAL 5.5's PLY reader dereferences a null element when a `property` line
-/// comes before any `element` line (found by the fuzz target): check the
-/// header's structure before handing the file to it.
+inline unsigned long long file_size_in_bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff n = in ? std::streamoff(in.tellg()) : std::streamoff(-1);
+  return n < 0 ? 0 : (unsigned long long)n;
+}
+
+// Every declared element takes at least a byte of the file: CGAL 5.5's readers
+// allocate for all of them before reading one (an OFF file of 50 bytes that
+// declared 422 million vertices asked for 10 GB; found by the fuzz target).
+inline void check_declared_count(const std::string& path, unsigned long long count, const std::string& what,
+                                 unsigned long long bytes)
+{
+  if(count > bytes)
+    throw Input_error("cannot read '" + path + "' (its header declares " + std::to_string(count) + " " + what +
+                      ", more than its " + std::to_string(bytes) + " bytes can hold)");
+}
+
+/// PLY: CGAL 5.5's reader dereferences a null element when a `property` line
+/// comes before any `element` line (found by the fuzz target); element counts
+/// beyond the file's size.
 inline void check_ply_header(const std::string& path)
 {
+  const unsigned long long bytes = file_size_in_bytes(path);
   std::ifstream in(path, std::ios::binary);
   std::string line;
   bool element = false;
@@ -83,10 +102,59 @@ inline void check_ply_header(const std::string& path)
     ls >> keyword;
     if(n == 0 && keyword != "ply") return;  // not PLY: CGAL's readers decide
     if(keyword == "end_header") return;
-    if(keyword == "element") element = true;
+    if(keyword == "element") {
+      element = true;
+      std::string name, count;
+      ls >> name >> count;
+      if(!count.empty() && count.find_first_not_of("0123456789") == std::string::npos && count.size() < 20)
+        check_declared_count(path, std::stoull(count), "elements '" + name + "'", bytes);
+    }
     if(keyword == "property" && !element)
       throw Input_error("cannot read '" + path + "' (malformed PLY header: a property before any element)");
   }
+}
+
+/// OFF (text or binary): vertex and face counts beyond the file's size.
+/// Anything this does not recognise is left to CGAL's reader.
+inline void check_off_header(const std::string& path)
+{
+  const unsigned long long bytes = file_size_in_bytes(path);
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(&head[0], std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  std::size_t pos = 0;
+  auto next_token = [&]() {  // white-space separated, '#' comments to the end of the line
+    for(;;) {
+      while(pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
+      if(pos < head.size() && head[pos] == '#') { while(pos < head.size() && head[pos] != '\n') ++pos; continue; }
+      break;
+    }
+    const std::size_t start = pos;
+    while(pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos])) && head[pos] != '#') ++pos;
+    return head.substr(start, pos - start);
+  };
+  const std::string magic = next_token();
+  if(magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
+  if(magic.find('n') != std::string::npos) next_token();  // nOFF: the dimension comes first
+  unsigned long long count[2] = {0, 0};
+  std::size_t line_end = head.find('\n');
+  const bool binary = line_end != std::string::npos && head.substr(0, line_end).find("BINARY") != std::string::npos;
+  if(binary) {  // three big-endian 32-bit integers after the header line
+    pos = line_end + 1;
+    if(magic.find('n') != std::string::npos) pos += 4;
+    if(pos + 8 > head.size()) return;
+    for(int k = 0; k < 2; ++k)
+      for(int b = 0; b < 4; ++b) count[k] = (count[k] << 8) | static_cast<unsigned char>(head[pos + 4 * k + b]);
+  } else {
+    for(int k = 0; k < 2; ++k) {
+      const std::string t = next_token();
+      if(t.empty() || t.size() >= 20 || t.find_first_not_of("0123456789") != std::string::npos) return;
+      count[k] = std::stoull(t);
+    }
+  }
+  check_declared_count(path, count[0], "vertices", bytes);
+  check_declared_count(path, count[1], "faces", bytes);
 }
 
 /// What `read_triangle_mesh()` may change in the file's polygons.
@@ -153,6 +221,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   std::vector<Point> points;
   polygons.clear();
   check_ply_header(path);
+  check_off_header(path);
   bool read = false;
   try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
   if(!read) throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");

@@ -67,6 +67,15 @@ foreach(case empty no_faces a_directory)
   run_case(${case}_d "${DISTANCES}" geodesic_distances error "" "${D}" "${WORK}/${case}.off" --source-vertices 0 --output "${D}")
 endforeach()
 
+# --- a header that declares more elements than the file holds: refused before CGAL allocates --
+file(WRITE "${WORK}/huge_count.off" "OFF\n422222222 4 0\n0 0 0\n1 0 0\n")
+file(WRITE "${WORK}/huge_count.ply"
+     "ply\nformat ascii 1.0\nelement vertex 900000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n")
+foreach(case huge_count.off huge_count.ply)
+  run_case(${case}_s "${SIMPLIFY}" isotropic_simplification error "declares [0-9]+ (vertices|elements 'vertex'), more than its [0-9]+ bytes" "${S}" "${WORK}/${case}" "${S}" --vertices 4)
+  run_case(${case}_d "${DISTANCES}" geodesic_distances error "declares [0-9]+ (vertices|elements 'vertex'), more than its [0-9]+ bytes" "${D}" "${WORK}/${case}" --source-vertices 0 --output "${D}")
+endforeach()
+
 # --- NaN and infinite coordinates: refused ------------------------------------------------------
 # (CGAL's text readers already fail on "nan" and "inf"; binary formats reach our own check)
 file(WRITE "${WORK}/nan.off" "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n${tet_faces}")
