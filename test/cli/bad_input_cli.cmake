@@ -85,6 +85,12 @@ foreach(case nan inf)
   run_case(${case}_d "${DISTANCES}" geodesic_distances error "cannot read|NaN or infinite" "${D}" "${WORK}/${case}.off" --source-vertices 0 --output "${D}")
 endforeach()
 
+# binary files: the readers take any bit pattern, our own check refuses it
+foreach(file nan_coordinate_binary.stl inf_coordinate_binary.ply)
+  run_case(${file}_s "${SIMPLIFY}" isotropic_simplification error "NaN or infinite" "${S}" "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" "${S}" --vertices 4)
+  run_case(${file}_d "${DISTANCES}" geodesic_distances error "NaN or infinite" "${D}" "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" --source-vertices 0 --output "${D}")
+endforeach()
+
 # --- polygons: triangulated, and said so; face sources on them refused -------------------------
 run_case(quads_s "${SIMPLIFY}" isotropic_simplification ok "triangulated [0-9]+ polygons" "${S}"
          "${DATA}/cross_quad.off" "${S}" --vertices 40 --seed 1)
