@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <array>
@@ -296,6 +297,11 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
     bool ok = false;
     try { ok = PMP::triangulate_faces(mesh); } catch(...) { ok = false; }
     if(!ok) throw Input_error("'" + path + "': a polygon could not be triangulated");
+    // CGAL 5.5's triangulate_faces() breaks the halfedge structure when a diagonal it adds is
+    // already an edge of the mesh (found by the fuzz target): check what it made
+    if(!CGAL::is_valid_polygon_mesh(mesh))
+      throw Input_error("'" + path + "': triangulating its polygons gave an invalid mesh (a polygon's diagonal "
+                        "is already an edge)");
   }
   return report;
 }

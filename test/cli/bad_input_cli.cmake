@@ -91,6 +91,11 @@ foreach(file nan_coordinate_binary.stl inf_coordinate_binary.ply)
   run_case(${file}_d "${DISTANCES}" geodesic_distances error "NaN or infinite" "${D}" "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" --source-vertices 0 --output "${D}")
 endforeach()
 
+# a pentagon (once repaired) whose diagonal is already an edge: CGAL 5.5's triangulate_faces()
+# breaks the mesh there (found by the fuzz target); refused after the check
+run_case(diagonal_s "${SIMPLIFY}" isotropic_simplification error "triangulating its polygons gave an invalid mesh" "${S}"
+         "${CMAKE_CURRENT_LIST_DIR}/inputs/pentagon_whose_diagonal_is_an_edge.obj" "${S}" --vertices 4)
+
 # --- polygons: triangulated, and said so; face sources on them refused -------------------------
 run_case(quads_s "${SIMPLIFY}" isotropic_simplification ok "triangulated [0-9]+ polygons" "${S}"
          "${DATA}/cross_quad.off" "${S}" --vertices 40 --seed 1)
