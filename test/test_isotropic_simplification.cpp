@@ -20,6 +20,7 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -340,6 +341,14 @@ TEST(Interface, bad_input_is_refused_with_a_message)
               .find("triangle"), std::string::npos);
   Mesh empty;
   EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(empty, out); }).find("no face"), std::string::npos);
+  // a halfedge structure broken by hand (as CGAL 5.5's triangulate_faces() can leave one)
+  Mesh broken;
+  CGAL::make_tetrahedron(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), broken);
+  const auto h = *halfedges(broken).begin();
+  broken.set_next(h, broken.next(broken.next(h)));
+  EXPECT_FALSE(CGAL::is_valid_polygon_mesh(broken));
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(broken, out, P::number_of_vertices(4)); })
+              .find("not a valid polygon mesh"), std::string::npos);
 }
 
 // the output optimisation (flips and relaxation) keeps the topology and improves the shapes

@@ -272,8 +272,9 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *
  * \return what was done: iterations, deviations, moves, repair, validity, times
  *
- * \pre `tm_in` is a triangle mesh with at least one face; the number of vertices is at least 1
- *      and at most the number of vertices of `tm_in` (checked: `std::invalid_argument`)
+ * \pre `tm_in` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`) with at least one
+ *      face; the number of vertices is at least 1 and at most the number of vertices of `tm_in`
+ *      (checked: `std::invalid_argument`)
  */
 template <typename TriangleMesh, typename PolygonMesh,
           typename CGAL_NP_TEMPLATE_PARAMETERS_1, typename CGAL_NP_TEMPLATE_PARAMETERS_2>
@@ -298,6 +299,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
 
   if(faces(tm_in).empty())
     throw std::invalid_argument("isotropic simplification: the input mesh has no face");
+  // a broken halfedge structure would fail anywhere later, obscurely (a few ms against seconds)
+  if(!CGAL::is_valid_polygon_mesh(tm_in))
+    throw std::invalid_argument("isotropic simplification: the input is not a valid polygon mesh "
+                                "(CGAL::is_valid_polygon_mesh() fails)");
   const std::size_t nv = num_vertices(tm_in);
   const std::size_t default_count = (std::max)(std::size_t(4), nv / 10);
   const std::size_t wanted = choose_parameter(get_parameter(np_in, internal_np::number_of_vertices), default_count);
