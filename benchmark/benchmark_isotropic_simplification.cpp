@@ -5,7 +5,7 @@
 //
 //   benchmark_isotropic_simplification [--large | --large-only] [--table-a | --table-b]
 //                                      [--paper-mode-only] [--threads T] [--iterations K]
-//                                      [--remeshing-iterations K]
+//                                      [--remeshing-iterations K] [--ours-only]
 //   benchmark_isotropic_simplification --hausdorff-study
 //
 // (a) The paper's Table I on this machine: armadillo (26K) with 600 samples, refined_elephant
@@ -31,6 +31,8 @@
 //     (SMGD_BENCHMARK_REPEATS, default 3; ours runs once when a run takes over 5 s); "time incl.
 //     tuning" adds the tuning runs of the reference (one run each).  CGAL's functions run on one
 //     thread, ours on T.
+//     --ours-only: only the rows of ours in the default mode (no paper mode, no CGAL rows; the
+//     Qavg target is then not compared with the remeshing's).
 //
 // A mesh that cannot be found skips its rows with a message.
 
@@ -347,7 +349,7 @@ std::vector<std::string> quality_cells(const std::string& method, const Mesh& ou
           tuning_seconds >= 0. ? smgd_bench::format_seconds(tuning_seconds) : "-", topology, note};
 }
 
-void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations)
+void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations, bool ours_only)
 {
   struct Row { std::string mesh; std::size_t target; };
   const std::vector<Row> rows = {{"bunny00", 2000}, {"armadillo", 2000}, {"refined_elephant", 2000}, {"bunny00", 5000}};
@@ -369,6 +371,7 @@ void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations)
     smgd_bench::Mesh_quality q_ours, q_paper, q_remesh, q_lt, q_gh;
 
     for(SMGD::Evolution_mode mode : {SMGD::Evolution_mode::DEFAULT, SMGD::Evolution_mode::PAPER}) {
+      if(ours_only && mode == SMGD::Evolution_mode::PAPER) continue;
       const Our_run run = run_ours(input, row.target, mode, threads, 0, repeats);
       std::ostringstream note;
       note << run.result.iterations << " it, +" << run.result.samples_added_by_repair << " by repair";
@@ -378,17 +381,17 @@ void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations)
       table.add_row(quality_cells(std::string("ours (") + mode_name(mode) + ")", run.output, input, run.time, -1.,
                                   note.str(), mode == SMGD::Evolution_mode::DEFAULT ? q_ours : q_paper));
     }
-    {
+    if(!ours_only) {
       const Reference_run run = run_isotropic_remeshing(input, row.target, remeshing_iterations, repeats);
       table.add_row(quality_cells("CGAL isotropic_remeshing", run.output, input, run.time, run.tuning_seconds,
                                   run.note, q_remesh));
     }
-    {
+    if(!ours_only) {
       const Reference_run run = run_edge_collapse(input, row.target, Collapse_policy::LINDSTROM_TURK, repeats);
       table.add_row(quality_cells("CGAL edge_collapse LT", run.output, input, run.time, run.tuning_seconds, run.note,
                                   q_lt));
     }
-    {
+    if(!ours_only) {
       const Reference_run run = run_edge_collapse(input, row.target, Collapse_policy::GARLAND_HECKBERT, repeats);
       table.add_row(quality_cells("CGAL edge_collapse GH", run.output, input, run.time, run.tuning_seconds, run.note,
                                   q_gh));
@@ -400,8 +403,9 @@ void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations)
     // issue 5's targets, checked for ours (default mode)
     auto check = [](bool ok) { return ok ? "met" : "NOT met"; };
     std::ostringstream s;
-    s << label << ", ours (default): Qavg " << fixed(q_ours.q_avg, 3) << " vs remeshing " << fixed(q_remesh.q_avg, 3)
-      << " " << check(q_ours.q_avg >= q_remesh.q_avg) << "; Qmin " << fixed(q_ours.q_min, 3) << " "
+    s << label << ", ours (default): Qavg " << fixed(q_ours.q_avg, 3);
+    if(!ours_only) s << " vs remeshing " << fixed(q_remesh.q_avg, 3) << " " << check(q_ours.q_avg >= q_remesh.q_avg);
+    s << "; Qmin " << fixed(q_ours.q_min, 3) << " "
       << check(q_ours.q_min >= 0.6) << "; min angle " << fixed(q_ours.min_angle_degrees, 1) << " "
       << check(q_ours.min_angle_degrees >= 30.) << "; edge CV " << fixed(q_ours.edge_length_cv, 3) << " "
       << check(q_ours.edge_length_cv <= 0.10);
@@ -479,7 +483,7 @@ void hausdorff_study()
 
 int main(int argc, char** argv)
 {
-  bool large = false, large_only = false, run_a = true, run_b = true;
+  bool large = false, large_only = false, run_a = true, run_b = true, ours_only = false;
   std::vector<SMGD::Evolution_mode> modes = {SMGD::Evolution_mode::PAPER, SMGD::Evolution_mode::DEFAULT};
   int threads = 2;
   unsigned remeshing_iterations = 5;
@@ -492,18 +496,19 @@ int main(int argc, char** argv)
     else if(a == "--hausdorff-study") { hausdorff_study(); return EXIT_SUCCESS; }
     else if(a == "--table-a") run_b = false;
     else if(a == "--table-b") run_a = false;
+    else if(a == "--ours-only") ours_only = true;
     else if(a == "--iterations" && i + 1 < argc) iterations = std::size_t(std::max(0, std::atoi(argv[++i])));
     else if(a == "--threads" && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
     else if(a == "--remeshing-iterations" && i + 1 < argc) remeshing_iterations = unsigned(std::max(1, std::atoi(argv[++i])));
     else {
       std::cerr << "usage: benchmark_isotropic_simplification [--large | --large-only] [--table-a | --table-b]"
-                   " [--paper-mode-only] [--threads T] [--iterations K] [--remeshing-iterations K]\n"
+                   " [--paper-mode-only] [--threads T] [--iterations K] [--remeshing-iterations K] [--ours-only]\n"
                    "       benchmark_isotropic_simplification --hausdorff-study\n";
       return EXIT_FAILURE;
     }
   }
   const std::size_t repeats = smgd_bench::repeats_from_environment(3);
   if(run_a) table_a(large, large_only, modes, threads, iterations, repeats);
-  if(run_b) table_b(threads, repeats, remeshing_iterations);
+  if(run_b) table_b(threads, repeats, remeshing_iterations, ours_only);
   return EXIT_SUCCESS;
 }

@@ -17,6 +17,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
@@ -379,6 +380,62 @@ TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
   const auto q0 = quality(raw), q1 = quality(optimised);
   EXPECT_GT(q1.second, q0.second);
   EXPECT_GT(q1.first, q0.first);
+}
+
+// the treatment of the worst triangles (angle flips, then the vertices of the triangles short
+// of Q 0.6 or 30 degrees moved on the input) after the rounds of flips and relaxation: measured
+// on elephant -> 400, the rounds alone leave a smallest angle of 14.6 degrees (Qmin 0.35), the
+// library's output has 31.7 degrees (Qmin 0.63); its vertices stay on the input, the output
+// does not self-intersect
+TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
+{
+  const Mesh& m = cached_mesh("elephant");
+  auto smallest_angle_and_qmin = [](const Mesh& out) {
+    double angle = 180, qmin = 1;
+    for(auto f : faces(out)) {
+      auto h = halfedge(f, out);
+      const Point &a = out.point(source(h, out)), &b = out.point(target(h, out)), &c = out.point(target(next(h, out), out));
+      const Point* p[3] = {&a, &b, &c};
+      for(int i = 0; i < 3; ++i) {
+        const K::Vector_3 u = *p[(i + 1) % 3] - *p[i], v = *p[(i + 2) % 3] - *p[i];
+        angle = std::min(angle, std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v) * 180 / std::acos(-1.));
+      }
+      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
+                   lc = std::sqrt(CGAL::squared_distance(a, b));
+      const double twice_area = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length());
+      qmin = std::min(qmin, 2 * std::sqrt(3.) * (twice_area / (la + lb + lc)) / std::max({la, lb, lc}));
+    }
+    return std::make_pair(angle, qmin);
+  };
+  // the rounds of flips and relaxation alone, as the library runs them
+  Mesh rounds_only;
+  SMGD::isotropic_simplification(m, rounds_only, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
+  {
+    SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> relaxation(m, get(CGAL::vertex_point, m));
+    auto vpm = get(CGAL::vertex_point, rounds_only);
+    for(int k = 0; k < 3; ++k) {
+      SMGD::internal::valence_flips(rounds_only, vpm, 10, K(), [&relaxation](const Point& p) {
+        return relaxation.squared_distance_to_input(p);
+      });
+      relaxation.step(rounds_only, vpm);
+    }
+  }
+  Mesh out;
+  SMGD::isotropic_simplification(m, out, P::number_of_vertices(400));
+  const auto before = smallest_angle_and_qmin(rounds_only), after = smallest_angle_and_qmin(out);
+  EXPECT_LT(before.first, 20.);
+  EXPECT_GE(after.first, 30.);
+  EXPECT_GE(after.second, 0.6);
+  EXPECT_EQ(num_vertices(out), num_vertices(rounds_only));
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+  // every output vertex is a point of the input (moves are projected onto it)
+  CGAL::Bbox_3 box;
+  for(auto v : vertices(m)) box += m.point(v).bbox();
+  const double diagonal2 = CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                           CGAL::square(box.zmax() - box.zmin());
+  SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
+  for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
 
 } // namespace

@@ -14,6 +14,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -22,9 +23,11 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -40,6 +43,42 @@ double triangle_shape(const typename Kernel::Point_3& a, const typename Kernel::
                                    CGAL::squared_distance(c, a));
   const typename Kernel::Vector_3 n = Kernel().construct_cross_product_vector_3_object()(b - a, c - a);
   return l > 0 ? 2 * std::sqrt(3.) * std::sqrt(CGAL::to_double(n.squared_length())) / l : 0.;
+}
+
+// the smallest corner angle of the triangle abc, in radians (0 for a degenerate one); it is the
+// angle opposite the shortest edge
+template <class Kernel>
+double smallest_angle(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                      const typename Kernel::Point_3& c)
+{
+  typedef typename Kernel::Point_3 Point;
+  const double ab = CGAL::to_double(CGAL::squared_distance(a, b));
+  const double bc = CGAL::to_double(CGAL::squared_distance(b, c));
+  const double ca = CGAL::to_double(CGAL::squared_distance(c, a));
+  const Point *apex = &c, *p = &a, *q = &b;
+  if(bc <= ab && bc <= ca) { apex = &a; p = &b; q = &c; }
+  else if(ca <= ab) { apex = &b; p = &c; q = &a; }
+  const typename Kernel::Vector_3 u = *p - *apex, v = *q - *apex;
+  const typename Kernel::Vector_3 n = Kernel().construct_cross_product_vector_3_object()(u, v);
+  return std::atan2(std::sqrt(CGAL::to_double(n.squared_length())), CGAL::to_double(u * v));
+}
+
+// how far the triangle abc is from issue 5's quality targets: the smaller of Q / 0.6 and its
+// smallest angle / 30 degrees, where Q = 2 sqrt(3) inradius / longest edge (1 when both targets
+// are just met, below 1 when one is missed; 0 for a degenerate triangle)
+template <class Kernel>
+double target_score(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                    const typename Kernel::Point_3& c)
+{
+  const double ab = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+  const double bc = std::sqrt(CGAL::to_double(CGAL::squared_distance(b, c)));
+  const double ca = std::sqrt(CGAL::to_double(CGAL::squared_distance(c, a)));
+  const double twice_area =
+    std::sqrt(CGAL::to_double(Kernel().construct_cross_product_vector_3_object()(b - a, c - a).squared_length()));
+  const double perimeter = ab + bc + ca, longest = (std::max)(ab, (std::max)(bc, ca));
+  if(!(perimeter > 0) || !(longest > 0)) return 0;
+  const double q = 2 * std::sqrt(3.) * (twice_area / perimeter) / longest;
+  return (std::min)(q / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
 }
 
 /*
@@ -128,6 +167,140 @@ public:
     }
   }
 
+  /*
+   * Targeted treatment of the worst triangles, after the relaxation steps: every interior vertex
+   * of a triangle whose `target_score()` is under `threshold` moves to the point of the input,
+   * near it, that maximises the smallest `target_score()` of its incident triangles.  A pattern
+   * search in its tangent plane: 8 directions, from a fifth of the mean incident edge, the step
+   * halved when no direction gains; every trial point is projected onto the input.  A trial
+   * point is refused when it turns an incident triangle over, lies farther than `max_jump`
+   * mean incident edges from the start, or leaves the start (a point of the input) more than
+   * `fidelity` mean edges away from the new star (the guard of `step()`, tighter: measured on
+   * armadillo -> 2,000, with 0.1 the Hausdorff distance went from 1.22 % to 1.35 % of the
+   * diagonal, with 0.05 to 1.20 %).  `passes` sweeps in vertex order.
+   * The moves are local, so one can push a triangle through a nearby sheet of a thin part: the
+   * output is then checked for self-intersections, and the moved vertices of the faces that
+   * intersect go back to where they started and stay there while the passes are run again (at
+   * most twice more).  Sequential and deterministic.  Returns the number of vertices moved.
+   */
+  template <class PolygonMesh, class OutputVpm>
+  std::size_t raise_worst_triangles(PolygonMesh& out, const OutputVpm& vpm_out, double threshold,
+                                    std::size_t passes, double fidelity, double max_jump) const
+  {
+    typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+    typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+    typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+    auto cross = Kernel().construct_cross_product_vector_3_object();
+    auto score_of_face = [&](face_descriptor f) {
+      const halfedge_descriptor h = halfedge(f, out);
+      return target_score<Kernel>(get(vpm_out, source(h, out)), get(vpm_out, target(h, out)),
+                                  get(vpm_out, target(next(h, out), out)));
+    };
+    // the start of every moved vertex, in the order of the first moves; the vertices that went
+    // back after an intersection
+    std::vector<std::pair<vertex_descriptor, Point> > start_of;
+    std::vector<vertex_descriptor> frozen;
+    auto find_start = [&start_of](vertex_descriptor w) {
+      return std::find_if(start_of.begin(), start_of.end(),
+                          [w](const std::pair<vertex_descriptor, Point>& x) { return x.first == w; });
+    };
+    const double pi = std::acos(-1.);
+    for(std::size_t attempt = 0; attempt < 3; ++attempt) {
+      for(std::size_t pass = 0; pass < passes; ++pass) {
+        std::size_t moved_this_pass = 0;
+        for(vertex_descriptor v : vertices(out)) {
+          if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
+          if(std::find(frozen.begin(), frozen.end(), v) != frozen.end()) continue;
+          double worst = std::numeric_limits<double>::infinity();
+          for(face_descriptor f : CGAL::faces_around_target(halfedge(v, out), out))
+            worst = (std::min)(worst, score_of_face(f));
+          if(!(worst < threshold)) continue;
+          const Point old = get(vpm_out, v);
+          Vector normal(0, 0, 0);
+          double edge_sum = 0;
+          std::size_t degree = 0;
+          for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+            const Point& a = get(vpm_out, source(h, out));
+            const Point& b = get(vpm_out, target(next(h, out), out));
+            normal = normal + cross(Vector(a, old), Vector(a, b));
+            edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
+            ++degree;
+          }
+          const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
+          if(degree == 0 || !(normal_length > 0)) continue;
+          const double mean_edge = edge_sum / double(degree);
+          normal = normal / normal_length;
+          // a tangent basis: the coordinate axis least aligned with the normal, made orthogonal
+          const double nx = std::abs(CGAL::to_double(normal.x())), ny = std::abs(CGAL::to_double(normal.y())),
+                       nz = std::abs(CGAL::to_double(normal.z()));
+          const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
+          Vector t1 = cross(normal, axis);
+          t1 = t1 / std::sqrt(CGAL::to_double(t1.squared_length()));
+          const Vector t2 = cross(normal, t1);
+          // the smallest score of the star with v at p, or -1 when p is refused
+          auto score = [&](const Point& p) -> double {
+            if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return -1;
+            double smallest = std::numeric_limits<double>::infinity();
+            double gap = std::numeric_limits<double>::infinity();
+            for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+              const Point& a = get(vpm_out, source(h, out));
+              const Point& b = get(vpm_out, target(next(h, out), out));
+              const Vector n0 = cross(Vector(a, old), Vector(a, b)), n1 = cross(Vector(a, p), Vector(a, b));
+              if(!(CGAL::to_double(n0 * n1) > 0)) return -1;
+              smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
+              gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
+            }
+            if(gap > CGAL::square(fidelity * mean_edge)) return -1;
+            return smallest;
+          };
+          const double start = score(old);
+          Point best = old;
+          double best_score = start;
+          double step = 0.2 * mean_edge;
+          for(int it = 0; it < 24 && step > 0.005 * mean_edge; ++it) {
+            Point trial_best = best;
+            double trial_score = best_score;
+            for(int k = 0; k < 8; ++k) {
+              const double theta = k * pi / 4;
+              const Point p = m_tree.closest_point(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2));
+              const double s = score(p);
+              if(s > trial_score) { trial_score = s; trial_best = p; }
+            }
+            if(trial_score > best_score) { best_score = trial_score; best = trial_best; }
+            else step *= 0.5;
+          }
+          if(!(best_score > start + 1e-4)) continue;
+          if(find_start(v) == start_of.end()) start_of.emplace_back(v, old);
+          put(vpm_out, v, best);
+          ++moved_this_pass;
+        }
+        if(moved_this_pass == 0) break;
+      }
+      // the set of intersecting pairs, not their order, decides what goes back
+      std::size_t sent_back = 0;
+      for(std::size_t round = 0; round < 8 && !start_of.empty(); ++round) {
+        std::vector<std::pair<face_descriptor, face_descriptor> > pairs;
+        CGAL::Polygon_mesh_processing::self_intersections(faces(out), out, std::back_inserter(pairs),
+                                                          CGAL::parameters::vertex_point_map(vpm_out).geom_traits(Kernel()));
+        std::size_t this_round = 0;
+        for(const std::pair<face_descriptor, face_descriptor>& fp : pairs)
+          for(face_descriptor f : {fp.first, fp.second})
+            for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, out), out)) {
+              const auto it = find_start(w);
+              if(it == start_of.end()) continue;
+              put(vpm_out, w, it->second);
+              start_of.erase(it);
+              frozen.push_back(w);
+              ++this_round;
+            }
+        sent_back += this_round;
+        if(this_round == 0) break;
+      }
+      if(sent_back == 0) break;
+    }
+    return start_of.size();
+  }
+
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
 
 private:
@@ -191,6 +364,58 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       if(worst_new < worst_old && worst_new < 0.4) continue;
       // fidelity: the new edge must stay as close to the input as the old one (up to 1 % of its
       // length), else a flip across a crease or a concave fold cuts the shape
+      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
+      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
+      if(new_gap > (std::max)(old_gap, 1e-4 * CGAL::to_double(CGAL::squared_distance(pc, pd)))) continue;
+      CGAL::Euler::flip_edge(h, out);
+      ++this_sweep;
+    }
+    flips += this_sweep;
+    if(this_sweep == 0) break;
+  }
+  return flips;
+}
+
+/*
+ * Angle flips: an interior edge ab whose two triangles (a, b, c), (b, a, d) have a smallest
+ * angle under `threshold` (radians) is flipped to cd when that raises the smallest angle of the
+ * two triangles by more than `margin`, with the guards of `valence_flips()`: cd not already an
+ * edge, a and b keep a valence of at least 3, the new triangles face the way the old ones did,
+ * and the new edge's midpoint is no farther from the input than the old one's (up to 1 % of
+ * the edge).  Sweeps the edges in order until none flips (at most `max_sweeps`).  Returns the
+ * number of flips.
+ */
+template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
+std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
+                        const SquaredDistanceToInput& squared_distance_to_input, double threshold, double margin)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  auto angle = [](const Point& a, const Point& b, const Point& c) { return smallest_angle<Kernel>(a, b, c); };
+  std::size_t flips = 0;
+  for(std::size_t sweep = 0; sweep < max_sweeps; ++sweep) {
+    std::size_t this_sweep = 0;
+    std::vector<edge_descriptor> es(edges(out).begin(), edges(out).end());
+    for(edge_descriptor e : es) {
+      const halfedge_descriptor h = halfedge(e, out);
+      if(CGAL::is_border_edge(h, out)) continue;
+      const halfedge_descriptor o = opposite(h, out);
+      const vertex_descriptor a = source(h, out), b = target(h, out);
+      const vertex_descriptor c = target(next(h, out), out), d = target(next(o, out), out);
+      if(c == d || halfedge(c, d, out).second) continue;
+      if(CGAL::halfedges_around_target(a, out).size() <= 3 || CGAL::halfedges_around_target(b, out).size() <= 3) continue;
+      const Point &pa = get(vpm, a), &pb = get(vpm, b), &pc = get(vpm, c), &pd = get(vpm, d);
+      const double worst_old = (std::min)(angle(pa, pb, pc), angle(pb, pa, pd));
+      if(!(worst_old < threshold)) continue;
+      const double worst_new = (std::min)(angle(pc, pd, pb), angle(pd, pc, pa));
+      if(!(worst_new > worst_old + margin)) continue;
+      const Vector n_old = cross(pb - pa, pc - pa) + cross(pa - pb, pd - pb);
+      const Vector n1 = cross(pd - pc, pb - pc), n2 = cross(pc - pd, pa - pd);
+      if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
       const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
       const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
       if(new_gap > (std::max)(old_gap, 1e-4 * CGAL::to_double(CGAL::squared_distance(pc, pd)))) continue;
