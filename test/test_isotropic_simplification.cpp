@@ -383,10 +383,11 @@ TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
 }
 
 // the treatment of the worst triangles (angle flips, then the vertices of the triangles short
-// of Q 0.6 or 30 degrees moved on the input) after the rounds of flips and relaxation: measured
-// on elephant -> 400, the rounds alone leave a smallest angle of 14.6 degrees (Qmin 0.35), the
-// library's output has 31.7 degrees (Qmin 0.63); its vertices stay on the input, the output
-// does not self-intersect
+// of Q 0.6 or 30 degrees moved on the input) and the last sweep, after the rounds of flips and
+// relaxation: measured on elephant -> 400, the rounds alone leave a smallest angle of 14.6
+// degrees (Qmin 0.35; this test fails so with the three steps switched off), the library's
+// output has 32.0 degrees (Qmin 0.64); its vertices stay on the input, the output does not
+// self-intersect
 TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 {
   const Mesh& m = cached_mesh("elephant");

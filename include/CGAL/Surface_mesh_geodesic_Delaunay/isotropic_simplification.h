@@ -206,9 +206,10 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *     \cgalParamDescription{rounds of output optimisation after the evolution: edge flips towards
  *       valence 6, then every interior vertex moved to the area-weighted centroid of its
  *       triangles and projected onto the input; after the rounds (when there is at least one),
- *       flips that raise the smallest angle of bad triangles and a local search that moves the
+ *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
- *       triangles are best (the topology and the vertex count stay)}
+ *       triangles are best, and a sweep of local searches for the mean shape and even edge
+ *       lengths (the topology and the vertex count stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
  *   \cgalParamNEnd
@@ -527,6 +528,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
       return relaxation.squared_distance_to_input(p);
     }, 35 * degree, 0.5 * degree);
     relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
+    // and a last sweep for the mean shape and even edge lengths, away from creases (measured
+    // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
+    // diagonal)
+    relaxation.improve_shapes(tm_out, out_vpm, 3., 0.02, 0.25, 1.1, 30 * degree);
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);

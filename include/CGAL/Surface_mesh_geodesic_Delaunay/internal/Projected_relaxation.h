@@ -63,12 +63,11 @@ double smallest_angle(const typename Kernel::Point_3& a, const typename Kernel::
   return std::atan2(std::sqrt(CGAL::to_double(n.squared_length())), CGAL::to_double(u * v));
 }
 
-// how far the triangle abc is from issue 5's quality targets: the smaller of Q / 0.6 and its
-// smallest angle / 30 degrees, where Q = 2 sqrt(3) inradius / longest edge (1 when both targets
-// are just met, below 1 when one is missed; 0 for a degenerate triangle)
+// Q = 2 sqrt(3) inradius / longest edge of the triangle abc (1 for an equilateral triangle, 0
+// for a degenerate one), the benchmarks' measure
 template <class Kernel>
-double target_score(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
-                    const typename Kernel::Point_3& c)
+double triangle_quality(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                        const typename Kernel::Point_3& c)
 {
   const double ab = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
   const double bc = std::sqrt(CGAL::to_double(CGAL::squared_distance(b, c)));
@@ -77,8 +76,17 @@ double target_score(const typename Kernel::Point_3& a, const typename Kernel::Po
     std::sqrt(CGAL::to_double(Kernel().construct_cross_product_vector_3_object()(b - a, c - a).squared_length()));
   const double perimeter = ab + bc + ca, longest = (std::max)(ab, (std::max)(bc, ca));
   if(!(perimeter > 0) || !(longest > 0)) return 0;
-  const double q = 2 * std::sqrt(3.) * (twice_area / perimeter) / longest;
-  return (std::min)(q / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
+  return 2 * std::sqrt(3.) * (twice_area / perimeter) / longest;   // inradius = twice_area / perimeter
+}
+
+// how far the triangle abc is from issue 5's quality targets: the smaller of Q / 0.6 and its
+// smallest angle / 30 degrees (1 when both targets are just met, below 1 when one is missed; 0
+// for a degenerate triangle)
+template <class Kernel>
+double target_score(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                    const typename Kernel::Point_3& c)
+{
+  return (std::min)(triangle_quality<Kernel>(a, b, c) / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
 }
 
 /*
@@ -299,6 +307,119 @@ public:
       if(sent_back == 0) break;
     }
     return start_of.size();
+  }
+
+  /*
+   * A last sweep for the mean shape: every interior vertex, in vertex order, moves on the input
+   * to where the sum of the Q of its triangles, minus `length_weight` times the sum of the
+   * squared relative differences between its edges' lengths and the output's mean edge length,
+   * is largest (a pattern search in its tangent plane: 4 directions, from a tenth of the mean
+   * incident edge, 6 halvings at most; trial points projected onto the input).  A trial point is
+   * refused when it turns an incident triangle over, lies farther than `max_jump` mean incident
+   * edges from the start, leaves the start more than `fidelity` mean edges away from the new
+   * star, or brings the worst `target_score()` of the star under the smaller of its start
+   * value and `floor`.  Vertices at a crease or a tip (an incident triangle's normal more than
+   * `crease` radians from the vertex normal) stay: measured on refined_elephant -> 2,000, moving
+   * them raised the Hausdorff distance from 0.955 % to 0.98 % of the diagonal.  Sequential and
+   * deterministic.  Returns the number of moves.
+   */
+  template <class PolygonMesh, class OutputVpm>
+  std::size_t improve_shapes(PolygonMesh& out, const OutputVpm& vpm_out, double length_weight, double fidelity,
+                             double max_jump, double floor, double crease) const
+  {
+    typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+    typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+    typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
+    auto cross = Kernel().construct_cross_product_vector_3_object();
+    double length_sum = 0;
+    std::size_t edge_count = 0;
+    for(edge_descriptor e : edges(out)) {
+      length_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm_out, source(e, out)), get(vpm_out, target(e, out)))));
+      ++edge_count;
+    }
+    if(edge_count == 0 || !(length_sum > 0)) return 0;
+    const double mean_length = length_sum / double(edge_count);
+    const double cos_crease = std::cos(crease);
+    const double pi = std::acos(-1.);
+    std::size_t moves = 0;
+    for(vertex_descriptor v : vertices(out)) {
+      if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
+      const Point old = get(vpm_out, v);
+      Vector normal(0, 0, 0);
+      double edge_sum = 0;
+      std::size_t degree = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        const Point& a = get(vpm_out, source(h, out));
+        const Point& b = get(vpm_out, target(next(h, out), out));
+        normal = normal + cross(Vector(a, old), Vector(a, b));
+        edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
+        ++degree;
+      }
+      const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
+      if(degree == 0 || !(normal_length > 0)) continue;
+      normal = normal / normal_length;
+      bool at_crease = false;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        const Point& a = get(vpm_out, source(h, out));
+        const Point& b = get(vpm_out, target(next(h, out), out));
+        const Vector n = cross(Vector(a, old), Vector(a, b));
+        const double l = std::sqrt(CGAL::to_double(n.squared_length()));
+        if(!(l > 0) || CGAL::to_double(n * normal) < cos_crease * l) { at_crease = true; break; }
+      }
+      if(at_crease) continue;
+      const double mean_edge = edge_sum / double(degree);
+      const double nx = std::abs(CGAL::to_double(normal.x())), ny = std::abs(CGAL::to_double(normal.y())),
+                   nz = std::abs(CGAL::to_double(normal.z()));
+      const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
+      Vector t1 = cross(normal, axis);
+      t1 = t1 / std::sqrt(CGAL::to_double(t1.squared_length()));
+      const Vector t2 = cross(normal, t1);
+      // the objective with v at p and the star's worst target score; false when p is refused
+      auto evaluate = [&](const Point& p, double& objective, double& worst) -> bool {
+        if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return false;
+        double quality = 0, spread = 0, gap = std::numeric_limits<double>::infinity();
+        worst = std::numeric_limits<double>::infinity();
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+          const Point& a = get(vpm_out, source(h, out));
+          const Point& b = get(vpm_out, target(next(h, out), out));
+          const Vector n0 = cross(Vector(a, old), Vector(a, b)), n1 = cross(Vector(a, p), Vector(a, b));
+          if(!(CGAL::to_double(n0 * n1) > 0)) return false;
+          quality += triangle_quality<Kernel>(a, p, b);
+          worst = (std::min)(worst, target_score<Kernel>(a, p, b));
+          spread += CGAL::square(std::sqrt(CGAL::to_double(CGAL::squared_distance(a, p))) / mean_length - 1);
+          gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
+        }
+        if(gap > CGAL::square(fidelity * mean_edge)) return false;
+        objective = quality - length_weight * spread;
+        return true;
+      };
+      double start = 0, start_worst = 0;
+      if(!evaluate(old, start, start_worst)) continue;
+      const double worst_allowed = (std::min)(start_worst, floor);
+      Point best = old;
+      double best_objective = start;
+      double step = 0.1 * mean_edge;
+      for(int it = 0; it < 6; ++it) {
+        Point trial_best = best;
+        double trial_objective = best_objective;
+        for(int k = 0; k < 4; ++k) {
+          const double theta = k * pi / 2;
+          const Point p = m_tree.closest_point(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2));
+          double objective, worst;
+          if(evaluate(p, objective, worst) && worst >= worst_allowed && objective > trial_objective) {
+            trial_objective = objective;
+            trial_best = p;
+          }
+        }
+        if(trial_objective > best_objective) { best_objective = trial_objective; best = trial_best; }
+        else step *= 0.5;
+      }
+      if(best_objective > start) {
+        put(vpm_out, v, best);
+        ++moves;
+      }
+    }
+    return moves;
   }
 
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
