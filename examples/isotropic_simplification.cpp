@@ -11,7 +11,8 @@
 // --mode: the evolution rule (default improved; paper = the rule of the paper as stated).
 // --sampling: the initial samples (default farthest: farthest points along mesh edges).
 // --relaxation-steps: rounds of output optimisation, flips and projected relaxation (default 3,
-// 0 with --mode paper).
+// 0 with --mode paper); after them, when K > 0, the worst triangles are treated and a last
+// sweep evens out the shapes.
 // OUTPUT: any format CGAL writes, by extension (.off .ply .obj .stl), written atomically
 // (temporary file, then rename) and never over INPUT.  Progress on stderr, one line per
 // iteration (unless --quiet); a summary on stdout as key=value pairs.  Errors: one line on
