@@ -12,7 +12,6 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
@@ -158,11 +157,76 @@ inline void check_off_header(const std::string& path)
   check_declared_count(path, count[1], "faces", bytes);
 }
 
+/// The smallest corner angle of the triangle abc, in radians (0 when degenerate).
+template <class Point>
+double smallest_corner_angle(const Point& a, const Point& b, const Point& c)
+{
+  const Point* p[3] = {&a, &b, &c};
+  double smallest = 4;
+  for(int i = 0; i < 3; ++i) {
+    const Point &o = *p[i], &u = *p[(i + 1) % 3], &w = *p[(i + 2) % 3];
+    const double ux = u.x() - o.x(), uy = u.y() - o.y(), uz = u.z() - o.z();
+    const double wx = w.x() - o.x(), wy = w.y() - o.y(), wz = w.z() - o.z();
+    const double cx = uy * wz - uz * wy, cy = uz * wx - ux * wz, cz = ux * wy - uy * wx;
+    const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ux * wx + uy * wy + uz * wz);
+    smallest = std::min(smallest, std::isfinite(angle) ? angle : 0.);
+  }
+  return smallest;
+}
+
+/// The polygons of more than three corners split into fans, each from the corner that gives
+/// its triangles the largest smallest angle among the corners whose diagonals are not edges
+/// already (then the surface stays a 2-manifold; corner 0 beyond 64 corners).  The first
+/// triangle of polygon j stays at position j, because face sources name the file's faces; the
+/// others are appended.  Our own, because CGAL 5.5's triangulate_faces() crashed inside its
+/// constrained triangulation on a degenerate polygon and broke the halfedge structure where a
+/// diagonal was already an edge (both found by the fuzz target).
+template <class Point>
+std::vector<std::vector<std::size_t> > fan_triangulated(const std::vector<Point>& points,
+                                                        const std::vector<std::vector<std::size_t> >& polygons)
+{
+  typedef std::pair<std::size_t, std::size_t> Edge;
+  std::vector<Edge> edges;
+  for(const std::vector<std::size_t>& poly : polygons)
+    for(std::size_t i = 0; i < poly.size(); ++i)
+      edges.push_back(std::minmax(poly[i], poly[(i + 1) % poly.size()]));
+  std::sort(edges.begin(), edges.end());
+  auto is_edge = [&edges](std::size_t u, std::size_t v) {
+    return std::binary_search(edges.begin(), edges.end(), Edge(std::minmax(u, v)));
+  };
+  std::vector<std::vector<std::size_t> > out(polygons);
+  for(std::size_t j = 0; j < polygons.size(); ++j) {
+    const std::vector<std::size_t>& poly = polygons[j];
+    const std::size_t k = poly.size();
+    if(k <= 3) continue;
+    std::size_t apex = 0;
+    if(k <= 64) {
+      double best = -2;
+      for(std::size_t a = 0; a < k; ++a) {
+        bool new_diagonals = true;
+        for(std::size_t i = 2; i + 1 < k && new_diagonals; ++i) new_diagonals = !is_edge(poly[a], poly[(a + i) % k]);
+        double worst = 4;
+        for(std::size_t i = 1; i + 1 < k; ++i)
+          worst = std::min(worst, smallest_corner_angle(points[poly[a]], points[poly[(a + i) % k]],
+                                                        points[poly[(a + i + 1) % k]]));
+        if(!new_diagonals) worst -= 5;  // only when no corner has new diagonals only
+        if(worst > best) { best = worst; apex = a; }
+      }
+    }
+    for(std::size_t i = 1; i + 1 < k; ++i) {
+      std::vector<std::size_t> triangle = {poly[apex], poly[(apex + i) % k], poly[(apex + i + 1) % k]};
+      if(i == 1) out[j] = triangle;
+      else out.push_back(triangle);
+    }
+  }
+  return out;
+}
+
 /// What `read_triangle_mesh()` may change in the file's polygons.
 struct Read_policy
 {
   /// split polygons of more than three vertices into triangles (with
-  /// `Polygon_mesh_processing::triangulate_faces()`); otherwise refuse them
+  /// `fan_triangulated()`); otherwise refuse them
   bool triangulate_polygons = true;
   /// repair the soup first: merge duplicate points, drop degenerate and
   /// duplicate polygons and isolated points, orient it consistently and split
@@ -288,21 +352,19 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   if(!PMP::is_polygon_soup_a_polygon_mesh(*faces))
     throw Input_error("'" + path + "' is not an oriented 2-manifold surface (non-manifold edges or vertices, "
                       "or faces with repeated vertices)");
-  PMP::polygon_soup_to_polygon_mesh(points, *faces, mesh);
-  if(num_vertices(mesh) != points.size() || num_faces(mesh) != polygons.size())
-    throw Input_error("'" + path + "': the mesh could not be built in file order");
-  for(const auto& polygon : polygons)
+  for(const auto& polygon : *faces)
     if(polygon.size() > 3) ++report.polygons_triangulated;
+  std::vector<std::vector<std::size_t> > triangles;
   if(report.polygons_triangulated > 0) {
-    bool ok = false;
-    try { ok = PMP::triangulate_faces(mesh); } catch(...) { ok = false; }
-    if(!ok) throw Input_error("'" + path + "': a polygon could not be triangulated");
-    // CGAL 5.5's triangulate_faces() breaks the halfedge structure when a diagonal it adds is
-    // already an edge of the mesh (found by the fuzz target): check what it made
-    if(!CGAL::is_valid_polygon_mesh(mesh))
-      throw Input_error("'" + path + "': triangulating its polygons gave an invalid mesh (a polygon's diagonal "
-                        "is already an edge)");
+    triangles = fan_triangulated(points, *faces);
+    faces = &triangles;
+    if(!PMP::is_polygon_soup_a_polygon_mesh(*faces))
+      throw Input_error("'" + path + "': triangulating its polygons gave a non-manifold surface (a polygon's "
+                        "diagonal is already an edge)");
   }
+  PMP::polygon_soup_to_polygon_mesh(points, *faces, mesh);
+  if(num_vertices(mesh) != points.size() || num_faces(mesh) != faces->size())
+    throw Input_error("'" + path + "': the mesh could not be built in file order");
   return report;
 }
 

@@ -91,10 +91,20 @@ foreach(file nan_coordinate_binary.stl inf_coordinate_binary.ply)
   run_case(${file}_d "${DISTANCES}" geodesic_distances error "NaN or infinite" "${D}" "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" --source-vertices 0 --output "${D}")
 endforeach()
 
-# a pentagon (once repaired) whose diagonal is already an edge: CGAL 5.5's triangulate_faces()
-# breaks the mesh there (found by the fuzz target); refused after the check
-run_case(diagonal_s "${SIMPLIFY}" isotropic_simplification error "triangulating its polygons gave an invalid mesh" "${S}"
-         "${CMAKE_CURRENT_LIST_DIR}/inputs/pentagon_whose_diagonal_is_an_edge.obj" "${S}" --vertices 4)
+# polygons that CGAL 5.5's triangulate_faces() broke (found by the fuzz target): once repaired, a
+# pentagon whose diagonal is already an edge, and a degenerate polygon that crashed it; the
+# fans of fan_triangulated() give valid meshes
+foreach(file pentagon_whose_diagonal_is_an_edge.obj degenerate_polygon.obj)
+  run_case(${file}_s "${SIMPLIFY}" isotropic_simplification ok "triangulated 1 polygons" "${S}"
+           "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" "${S}" --vertices 4)
+  check(${file}_s simplification "${CMAKE_CURRENT_LIST_DIR}/inputs/${file}" "${S}")
+endforeach()
+# a closed surface of a square and two triangles on its diagonal 0-2: the fan takes the other
+# diagonal (1-3) and keeps the surface a 2-manifold (the square's best corner, 0, would not)
+file(WRITE "${WORK}/square_with_diagonal.off" "OFF\n4 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 2 1\n3 0 3 2\n")
+run_case(diagonal_d "${DISTANCES}" geodesic_distances ok "triangulated 1 polygons" "${D}"
+         "${WORK}/square_with_diagonal.off" --source-vertices 0 --output "${D}")
+check(diagonal_d distances "${WORK}/square_with_diagonal.off" "${D}" 1)
 
 # --- polygons: triangulated, and said so; face sources on them refused -------------------------
 run_case(quads_s "${SIMPLIFY}" isotropic_simplification ok "triangulated [0-9]+ polygons" "${S}"
