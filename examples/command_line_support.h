@@ -155,6 +155,50 @@ inline void check_off_header(const std::string& path)
   }
   check_declared_count(path, count[0], "vertices", bytes);
   check_declared_count(path, count[1], "faces", bytes);
+  if(binary) return;
+  // Text: each face line starts with its number of corners, which CGAL 5.5's reader takes as a
+  // double and casts to size_t (undefined when negative or huge) before allocating that many
+  // (found by the fuzz target).  Read the face lines as it does (a line a vertex, then a line a
+  // face, comment lines and blanks skipped), in the plain layout only: "[ST][C][N]OFF", then
+  // the three counts, alone on their line.
+  static const char* const plain[] = {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "STCOFF", "STNOFF", "STCNOFF"};
+  if(std::find_if(std::begin(plain), std::end(plain), [&](const char* m) { return magic == m; }) == std::end(plain))
+    return;
+  const std::string edges = next_token();
+  if(edges.empty() || edges.find_first_not_of("0123456789") != std::string::npos) return;
+  const std::size_t counts_end = pos;
+  while(pos < head.size() && head[pos] != '\n' && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
+  if(pos >= head.size() || head[pos] != '\n') return;
+  std::ifstream body(path, std::ios::binary);
+  body.seekg(std::streamoff(counts_end));
+  std::string line;
+  auto next_line = [&]() -> bool {
+    char c;
+    while(body.get(c)) {
+      if(std::isspace(static_cast<unsigned char>(c))) continue;
+      if(c == '#') { std::getline(body, line); continue; }
+      body.putback(c);
+      return bool(std::getline(body, line));
+    }
+    return false;
+  };
+  for(unsigned long long v = 0; v < count[0]; ++v)
+    if(!next_line()) return;
+  for(unsigned long long f = 0; f < count[1]; ++f) {
+    if(!next_line()) return;
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos) line.erase(hash);
+    std::istringstream ls(line);
+    double corners = 0;
+    if(!(ls >> corners)) return;  // the reader fails there too
+    if(!(corners >= 0) || corners > double(bytes)) {
+      std::ostringstream what;
+      what << "cannot read '" << path << "' (face " << f << " declares " << corners << " corners, ";
+      if(corners < 0) what << "a negative count)";
+      else what << "more than its " << bytes << " bytes can hold)";
+      throw Input_error(what.str());
+    }
+  }
 }
 
 /// The smallest corner angle of the triangle abc, in radians (0 when degenerate).

@@ -76,6 +76,14 @@ foreach(case huge_count.off huge_count.ply)
   run_case(${case}_d "${DISTANCES}" geodesic_distances error "declares [0-9]+ (vertices|elements 'vertex'), more than its [0-9]+ bytes" "${D}" "${WORK}/${case}" --source-vertices 0 --output "${D}")
 endforeach()
 
+# face lines whose corner count CGAL 5.5's reader would cast from a negative or huge double
+file(WRITE "${WORK}/negative_corners.off" "OFF\n4 4 0\n${tet_points}-3 0 1 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE "${WORK}/huge_corners.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3555555555555550 1 3\n3 0 3 2\n3 1 2 3\n")
+foreach(case negative_corners huge_corners)
+  run_case(${case}_s "${SIMPLIFY}" isotropic_simplification error "face [0-9]+ declares .* corners" "${S}" "${WORK}/${case}.off" "${S}" --vertices 4)
+  run_case(${case}_d "${DISTANCES}" geodesic_distances error "face [0-9]+ declares .* corners" "${D}" "${WORK}/${case}.off" --source-vertices 0 --output "${D}")
+endforeach()
+
 # --- NaN and infinite coordinates: refused ------------------------------------------------------
 # (CGAL's text readers already fail on "nan" and "inf"; binary formats reach our own check)
 file(WRITE "${WORK}/nan.off" "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n${tet_faces}")
