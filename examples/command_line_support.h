@@ -198,6 +198,12 @@ inline void check_off_header(const std::string& path)
       else what << "more than its " << bytes << " bytes can hold)";
       throw Input_error(what.str());
     }
+    // the corners' vertex indices, cast the same way
+    double index = 0;
+    for(double k = 0; k < corners && (ls >> index); ++k)
+      if(!(index >= 0) || !(index < double(count[0])))
+        throw Input_error("cannot read '" + path + "' (face " + std::to_string(f) +
+                          " refers to a vertex that does not exist)");
   }
 }
 

@@ -79,6 +79,9 @@ endforeach()
 # face lines whose corner count CGAL 5.5's reader would cast from a negative or huge double
 file(WRITE "${WORK}/negative_corners.off" "OFF\n4 4 0\n${tet_points}-3 0 1 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
 file(WRITE "${WORK}/huge_corners.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3555555555555550 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE "${WORK}/huge_index.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3 0 21333333333333333333333333333 3\n3 0 3 2\n3 1 2 3\n")
+run_case(huge_index_d "${DISTANCES}" geodesic_distances error "face 1 refers to a vertex that does not exist" "${D}"
+         "${WORK}/huge_index.off" --source-vertices 0 --output "${D}")
 foreach(case negative_corners huge_corners)
   run_case(${case}_s "${SIMPLIFY}" isotropic_simplification error "face [0-9]+ declares .* corners" "${S}" "${WORK}/${case}.off" "${S}" --vertices 4)
   run_case(${case}_d "${DISTANCES}" geodesic_distances error "face [0-9]+ declares .* corners" "${D}" "${WORK}/${case}.off" --source-vertices 0 --output "${D}")
