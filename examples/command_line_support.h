@@ -144,8 +144,16 @@ inline void check_off_header(const std::string& path)
     pos = line_end + 1;
     if(magic.find('n') != std::string::npos) pos += 4;
     if(pos + 8 > head.size()) return;
+    unsigned long long little[2] = {0, 0};
     for(int k = 0; k < 2; ++k)
-      for(int b = 0; b < 4; ++b) count[k] = (count[k] << 8) | static_cast<unsigned char>(head[pos + 4 * k + b]);
+      for(int b = 0; b < 4; ++b) {
+        count[k] = (count[k] << 8) | static_cast<unsigned char>(head[pos + 4 * k + b]);
+        little[k] |= (unsigned long long)static_cast<unsigned char>(head[pos + 4 * k + b]) << (8 * b);
+      }
+    if((count[0] > bytes || count[1] > bytes) && little[0] <= bytes && little[1] <= bytes)
+      throw Input_error("cannot read '" + path + "' (a binary OFF file with little-endian counts, " +
+                        std::to_string(little[0]) + " vertices and " + std::to_string(little[1]) +
+                        " faces: the format, and CGAL's reader, are big-endian)");
   } else {
     for(int k = 0; k < 2; ++k) {
       const std::string t = next_token();
@@ -188,19 +196,29 @@ inline void check_off_header(const std::string& path)
     if(!next_line()) return;
     const std::size_t hash = line.find('#');
     if(hash != std::string::npos) line.erase(hash);
-    std::istringstream ls(line);
+    // (strtod, not an istringstream a line: 14 ms instead of 50 on refined_elephant, against
+    // 92 ms for CGAL's read; it also takes "inf" and "nan", which CGAL's reader fails on anyway)
+    const char* cursor = line.c_str();
+    auto next_number = [&cursor](double& x) {
+      char* end = nullptr;
+      x = std::strtod(cursor, &end);
+      if(end == cursor) return false;
+      cursor = end;
+      return true;
+    };
     double corners = 0;
-    if(!(ls >> corners)) return;  // the reader fails there too
+    if(!next_number(corners)) return;  // the reader fails there too
     if(!(corners >= 0) || corners > double(bytes)) {
       std::ostringstream what;
       what << "cannot read '" << path << "' (face " << f << " declares " << corners << " corners, ";
       if(corners < 0) what << "a negative count)";
+      else if(!(corners >= 0)) what << "not a count)";
       else what << "more than its " << bytes << " bytes can hold)";
       throw Input_error(what.str());
     }
     // the corners' vertex indices, cast the same way
     double index = 0;
-    for(double k = 0; k < corners && (ls >> index); ++k)
+    for(double k = 0; k < corners && next_number(index); ++k)
       if(!(index >= 0) || !(index < double(count[0])))
         throw Input_error("cannot read '" + path + "' (face " + std::to_string(f) +
                           " refers to a vertex that does not exist)");

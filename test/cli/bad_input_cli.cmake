@@ -82,6 +82,9 @@ file(WRITE "${WORK}/huge_corners.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3555555
 file(WRITE "${WORK}/huge_index.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3 0 21333333333333333333333333333 3\n3 0 3 2\n3 1 2 3\n")
 run_case(huge_index_d "${DISTANCES}" geodesic_distances error "face 1 refers to a vertex that does not exist" "${D}"
          "${WORK}/huge_index.off" --source-vertices 0 --output "${D}")
+# binary OFF with little-endian counts (as ../shared/meshes/amo.off; the format is big-endian)
+run_case(little_endian_d "${DISTANCES}" geodesic_distances error "little-endian counts, 4 vertices and 4 faces" "${D}"
+         "${CMAKE_CURRENT_LIST_DIR}/inputs/little_endian_binary.off" --source-vertices 0 --output "${D}")
 foreach(case negative_corners huge_corners)
   run_case(${case}_s "${SIMPLIFY}" isotropic_simplification error "face [0-9]+ declares .* corners" "${S}" "${WORK}/${case}.off" "${S}" --vertices 4)
   run_case(${case}_d "${DISTANCES}" geodesic_distances error "face [0-9]+ declares .* corners" "${D}" "${WORK}/${case}.off" --source-vertices 0 --output "${D}")
