@@ -224,27 +224,10 @@ public:
             worst = (std::min)(worst, score_of_face(f));
           if(!(worst < threshold)) continue;
           const Point old = get(vpm_out, v);
-          Vector normal(0, 0, 0);
-          double edge_sum = 0;
-          std::size_t degree = 0;
-          for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-            const Point& a = get(vpm_out, source(h, out));
-            const Point& b = get(vpm_out, target(next(h, out), out));
-            normal = normal + cross(Vector(a, old), Vector(a, b));
-            edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
-            ++degree;
-          }
-          const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
-          if(degree == 0 || !(normal_length > 0)) continue;
-          const double mean_edge = edge_sum / double(degree);
-          normal = normal / normal_length;
-          // a tangent basis: the coordinate axis least aligned with the normal, made orthogonal
-          const double nx = std::abs(CGAL::to_double(normal.x())), ny = std::abs(CGAL::to_double(normal.y())),
-                       nz = std::abs(CGAL::to_double(normal.z()));
-          const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
-          Vector t1 = cross(normal, axis);
-          t1 = t1 / std::sqrt(CGAL::to_double(t1.squared_length()));
-          const Vector t2 = cross(normal, t1);
+          Star_frame frame;
+          if(!star_frame(out, vpm_out, v, frame)) continue;
+          const double mean_edge = frame.mean_edge;
+          const Vector &t1 = frame.t1, &t2 = frame.t2;
           // the smallest score of the star with v at p, or -1 when p is refused
           auto score = [&](const Point& p) -> double {
             if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return -1;
@@ -345,19 +328,9 @@ public:
     for(vertex_descriptor v : vertices(out)) {
       if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
       const Point old = get(vpm_out, v);
-      Vector normal(0, 0, 0);
-      double edge_sum = 0;
-      std::size_t degree = 0;
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-        const Point& a = get(vpm_out, source(h, out));
-        const Point& b = get(vpm_out, target(next(h, out), out));
-        normal = normal + cross(Vector(a, old), Vector(a, b));
-        edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
-        ++degree;
-      }
-      const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
-      if(degree == 0 || !(normal_length > 0)) continue;
-      normal = normal / normal_length;
+      Star_frame frame;
+      if(!star_frame(out, vpm_out, v, frame)) continue;
+      const Vector& normal = frame.normal;
       bool at_crease = false;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         const Point& a = get(vpm_out, source(h, out));
@@ -367,13 +340,8 @@ public:
         if(!(l > 0) || CGAL::to_double(n * normal) < cos_crease * l) { at_crease = true; break; }
       }
       if(at_crease) continue;
-      const double mean_edge = edge_sum / double(degree);
-      const double nx = std::abs(CGAL::to_double(normal.x())), ny = std::abs(CGAL::to_double(normal.y())),
-                   nz = std::abs(CGAL::to_double(normal.z()));
-      const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
-      Vector t1 = cross(normal, axis);
-      t1 = t1 / std::sqrt(CGAL::to_double(t1.squared_length()));
-      const Vector t2 = cross(normal, t1);
+      const double mean_edge = frame.mean_edge;
+      const Vector &t1 = frame.t1, &t2 = frame.t2;
       // the objective with v at p and the star's worst target score; false when p is refused
       auto evaluate = [&](const Point& p, double& objective, double& worst) -> bool {
         if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return false;
@@ -425,6 +393,40 @@ public:
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
 
 private:
+  // the star of an output vertex, for the local searches: its unit normal (sum of the incident
+  // triangles' area vectors), mean incident edge length, and a tangent basis (the coordinate
+  // axis least aligned with the normal, made orthogonal); false when the normal vanishes
+  struct Star_frame { Vector normal, t1, t2; double mean_edge; };
+
+  template <class PolygonMesh, class OutputVpm>
+  static bool star_frame(const PolygonMesh& out, const OutputVpm& vpm_out,
+                         typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, Star_frame& frame)
+  {
+    auto cross = Kernel().construct_cross_product_vector_3_object();
+    const Point old = get(vpm_out, v);
+    Vector normal(0, 0, 0);
+    double edge_sum = 0;
+    std::size_t degree = 0;
+    for(auto h : CGAL::halfedges_around_target(v, out)) {
+      const Point& a = get(vpm_out, source(h, out));
+      const Point& b = get(vpm_out, target(next(h, out), out));
+      normal = normal + cross(Vector(a, old), Vector(a, b));
+      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
+      ++degree;
+    }
+    const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
+    if(degree == 0 || !(normal_length > 0)) return false;
+    frame.mean_edge = edge_sum / double(degree);
+    frame.normal = normal / normal_length;
+    const double nx = std::abs(CGAL::to_double(frame.normal.x())), ny = std::abs(CGAL::to_double(frame.normal.y())),
+                 nz = std::abs(CGAL::to_double(frame.normal.z()));
+    const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
+    frame.t1 = cross(frame.normal, axis);
+    frame.t1 = frame.t1 / std::sqrt(CGAL::to_double(frame.t1.squared_length()));
+    frame.t2 = cross(frame.normal, frame.t1);
+    return true;
+  }
+
   Tree m_tree;
   double m_fidelity;
 };
