@@ -349,7 +349,7 @@ std::vector<std::string> quality_cells(const std::string& method, const Mesh& ou
           tuning_seconds >= 0. ? smgd_bench::format_seconds(tuning_seconds) : "-", topology, note};
 }
 
-void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations, bool ours_only)
+void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned remeshing_iterations, bool ours_only)
 {
   struct Row { std::string mesh; std::size_t target; };
   const std::vector<Row> rows = {{"bunny00", 2000}, {"armadillo", 2000}, {"refined_elephant", 2000}, {"bunny00", 5000}};
@@ -372,7 +372,7 @@ void table_b(int threads, std::size_t repeats, unsigned remeshing_iterations, bo
 
     for(SMGD::Evolution_mode mode : {SMGD::Evolution_mode::DEFAULT, SMGD::Evolution_mode::PAPER}) {
       if(ours_only && mode == SMGD::Evolution_mode::PAPER) continue;
-      const Our_run run = run_ours(input, row.target, mode, threads, 0, repeats);
+      const Our_run run = run_ours(input, row.target, mode, threads, iterations, repeats);
       std::ostringstream note;
       note << run.result.iterations << " it, +" << run.result.samples_added_by_repair << " by repair";
       if(!run.result.max_relative_deviation.empty())
@@ -509,6 +509,6 @@ int main(int argc, char** argv)
   }
   const std::size_t repeats = smgd_bench::repeats_from_environment(3);
   if(run_a) table_a(large, large_only, modes, threads, iterations, repeats);
-  if(run_b) table_b(threads, repeats, remeshing_iterations, ours_only);
+  if(run_b) table_b(threads, iterations, repeats, remeshing_iterations, ours_only);
   return EXIT_SUCCESS;
 }

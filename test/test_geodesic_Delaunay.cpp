@@ -392,6 +392,105 @@ TEST(Geodesic_Voronoi, adding_samples_equals_relabelling_from_scratch)
   }
 }
 
+TEST(Geodesic_Voronoi, moving_samples_equals_relabelling_from_scratch)
+{
+  // (move_samples() clears the cells of the moved samples and of the samples around them and
+  // propagates those samples again on the rest of the field.  Rounds of moves to a free
+  // neighbour vertex (the evolution's steps, few samples: the incremental path) and to random
+  // vertices (far, across components too: large regions, and the fallback to a full run) are
+  // checked against a labelling from scratch after every round.)
+  struct Case { std::string name; std::size_t samples; };
+  for(const Case& c : {Case{"mech-holes-shark", 120}, Case{"blobby_3cc", 90}, Case{"knot1", 300},
+                       Case{"elephant", 200}}) {
+    const Mesh& m = cached_mesh(c.name);
+    const double diag = bbox_diagonal(m);
+    std::vector<vertex_descriptor> s = random_samples(m, c.samples, 31);
+    DT moving(m), scratch(m);
+    moving.set_samples(s);
+    CGAL::Random rnd(17);
+    std::vector<char> held(num_vertices(m), 0);
+    for(vertex_descriptor v : s) held[v] = 1;
+    for(int round = 0; round < 8; ++round) {
+      std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
+      const bool far = round % 4 == 3;
+      const std::size_t count = far ? c.samples / 5 : std::max<std::size_t>(1, c.samples / 30);
+      for(std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = std::size_t(rnd.get_int(0, int(s.size())));
+        vertex_descriptor to;
+        if(far) {
+          to = vertex_descriptor(Mesh::size_type(rnd.get_int(0, int(num_vertices(m)))));
+        } else {
+          std::vector<vertex_descriptor> ring;
+          for(vertex_descriptor w : CGAL::vertices_around_target(s[i], m)) ring.push_back(w);
+          to = ring[std::size_t(rnd.get_int(0, int(ring.size())))];
+        }
+        if(held[to]) continue;
+        held[s[i]] = 0;
+        held[to] = 1;
+        s[i] = to;
+        moves.emplace_back(i, to);
+      }
+      moving.move_samples(moves);
+      scratch.set_samples(s);
+      ASSERT_EQ(moving.samples(), s);
+      std::size_t differ = 0, unreachable = 0;
+      for(vertex_descriptor v : vertices(m)) {
+        const double a = CGAL::to_double(moving.distance(v)), b = CGAL::to_double(scratch.distance(v));
+        if(std::isinf(b)) { ++unreachable; EXPECT_TRUE(std::isinf(a)) << c.name << " vertex " << v; continue; }
+        EXPECT_NEAR(a, b, 1e-12 * diag) << c.name << " round " << round << " vertex " << v;
+        if(moving.label(v) != scratch.label(v)) ++differ;   // only at exact ties
+      }
+      EXPECT_LE(differ, 2u) << c.name << " round " << round;
+      EXPECT_EQ(moving.triangles().size(), scratch.triangles().size()) << c.name << " round " << round;
+    }
+  }
+  // a component whose only sample leaves it is unreachable afterwards
+  const Mesh& m = cached_mesh("blobby_3cc");
+  std::vector<int> component(num_vertices(m), -1);
+  int components = 0;
+  for(vertex_descriptor root : vertices(m)) {
+    if(component[root] >= 0) continue;
+    std::vector<vertex_descriptor> stack{root};
+    component[root] = components;
+    while(!stack.empty()) {
+      const vertex_descriptor v = stack.back();
+      stack.pop_back();
+      for(vertex_descriptor w : CGAL::vertices_around_target(v, m))
+        if(component[w] < 0) { component[w] = components; stack.push_back(w); }
+    }
+    ++components;
+  }
+  ASSERT_EQ(components, 3);
+  std::vector<vertex_descriptor> s;   // one sample in component 0, six in each other one
+  std::vector<int> taken(3, 0);
+  for(vertex_descriptor v : vertices(m)) {
+    const int c = component[v];
+    if(taken[c] < (c == 0 ? 1 : 6) && std::size_t(v) % 7 == 0) { s.push_back(v); ++taken[c]; }
+  }
+  ASSERT_EQ(s.size(), 13u);
+  DT dt(m);
+  dt.set_samples(s);
+  std::size_t i0 = 0;
+  while(component[s[i0]] != 0) ++i0;
+  vertex_descriptor elsewhere = *vertices(m).begin();
+  for(vertex_descriptor v : vertices(m))
+    if(component[v] == 1 && std::find(s.begin(), s.end(), v) == s.end()) { elsewhere = v; break; }
+  dt.move_samples(std::vector<std::pair<std::size_t, vertex_descriptor> >{{i0, elsewhere}});
+  s[i0] = elsewhere;
+  DT scratch(m);
+  scratch.set_samples(s);
+  for(vertex_descriptor v : vertices(m)) {
+    if(component[v] == 0) {
+      EXPECT_TRUE(std::isinf(CGAL::to_double(dt.distance(v))));
+      EXPECT_EQ(dt.label(v), DT::no_sample());
+    } else {
+      EXPECT_NEAR(CGAL::to_double(dt.distance(v)), CGAL::to_double(scratch.distance(v)), 1e-12 * bbox_diagonal(m));
+    }
+  }
+  EXPECT_THROW(dt.move_samples(std::vector<std::pair<std::size_t, vertex_descriptor> >{{s.size(), s[0]}}),
+               std::invalid_argument);
+}
+
 // ------------------------------------------------------------------ the defect report
 
 TEST(Geodesic_Delaunay, defects_are_reported)

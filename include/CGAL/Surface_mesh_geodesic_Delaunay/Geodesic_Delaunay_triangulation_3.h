@@ -301,6 +301,77 @@ public:
     for(vertex_descriptor v : samples) add_sample(v);
   }
 
+  /// moves samples: `moves` is a range of `std::pair<std::size_t, vertex_descriptor>`, (sample
+  /// index, its new vertex).  The labelling is then the one `set_samples()` would compute (the
+  /// same distances; labels may differ where two samples are exactly as near), found again only
+  /// where it can change: the cells of the moved samples and of the samples around them are
+  /// cleared, and one propagation from those samples fills them, pruned wherever a sample that
+  /// stays is no farther.  When that region would hold most vertices, every vertex is relabelled.
+  template <class MoveRange>
+  void move_samples(const MoveRange& moves)
+  {
+    std::vector<std::size_t> moved;
+    std::vector<std::size_t> new_index(m_sample_index);
+    std::vector<vertex_descriptor> new_samples(m_samples);
+    for(const auto& mv : moves) {
+      const std::size_t s = std::size_t(mv.first);
+      if(s >= m_samples.size()) throw std::invalid_argument("geodesic Delaunay: no sample of that index to move");
+      const std::size_t i = checked_index(mv.second);
+      if(i == new_index[s]) continue;
+      new_index[s] = i;
+      new_samples[s] = mv.second;
+      moved.push_back(s);
+    }
+    if(moved.empty()) return;
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    const std::size_t n = m_vertices.size();
+    // 0: stays; 1: moved; 2: stays, but its cell is relabelled with the moved ones'
+    std::vector<char> kind(m_samples.size(), 0);
+    for(std::size_t s : moved) kind[s] = 1;
+    // The nearest sample that stays, at a vertex of a moved sample's cell, is one whose cell
+    // touches the moved cells (every point of its shortest path to the vertex is nearer to it
+    // than to any other sample that stays).  Cells touching only inside a face or an edge are
+    // caught by taking the cells found within two edges of the moved cells.
+    std::vector<char> near(n, 0);   // 1 + the number of edges to a moved cell, up to 3
+    for(std::size_t v = 0; v < n; ++v)
+      if(m_label[v] != no_sample() && kind[m_label[v]] == 1) near[v] = 1;
+    for(char layer = 1; layer <= 2; ++layer)
+      for(std::size_t v = 0; v < n; ++v) {
+        if(near[v] != layer) continue;
+        for(std::size_t k = m_mesh.ring_begin[v]; k < m_mesh.ring_begin[v + 1]; ++k)
+          if(near[m_mesh.ring[k]] == 0) near[m_mesh.ring[k]] = char(layer + 1);
+      }
+    for(std::size_t v = 0; v < n; ++v)
+      if(near[v] != 0 && m_label[v] != no_sample() && kind[m_label[v]] == 0) kind[m_label[v]] = 2;
+    std::size_t region = 0;
+    for(std::size_t v = 0; v < n; ++v)
+      if(m_label[v] != no_sample() && kind[m_label[v]] != 0) ++region;
+    m_samples.swap(new_samples);
+    m_sample_index.swap(new_index);
+    // measured on bunny00 -> 2,000 (evolution iterations): clearing 72 % of the vertices
+    // relabels them in 0.84 of the time of a full run, 97 % in the same time
+    if(10 * region > 9 * n) { relabel_all(); return; }
+
+    m_dirty = true;
+    m_heaps_valid = false;
+    for(std::size_t v = 0; v < n; ++v)
+      if(m_label[v] != no_sample() && kind[m_label[v]] != 0) { m_distance[v] = infinity(); m_label[v] = no_sample(); }
+    if(!m_incremental) m_incremental.reset(new internal::Xin_Wang_propagation(m_geodesics.engine().mesh()));
+    std::vector<internal::Index> l(n);
+    for(std::size_t i = 0; i < n; ++i)
+      l[i] = (m_label[i] == no_sample()) ? internal::null_index : internal::Index(m_label[i]);
+    m_incremental->set_vertex_field(m_distance, l);
+    std::vector<std::pair<internal::Index, internal::Index> > sources;
+    for(std::size_t s = 0; s < m_samples.size(); ++s)
+      if(kind[s] != 0) sources.emplace_back(internal::Index(m_sample_index[s]), internal::Index(s));
+    for(internal::Index v : m_incremental->add_vertex_sources_incrementally(sources.begin(), sources.end())) {
+      m_distance[v] = m_incremental->distance(v);
+      m_label[v] = std::size_t(m_incremental->nearest_source(v));
+    }
+    m_incremental_synced = true;   // the engine's field is ours
+  }
+
   /// the samples, in the order of their indices
   const std::vector<vertex_descriptor>& samples() const { return m_samples; }
 

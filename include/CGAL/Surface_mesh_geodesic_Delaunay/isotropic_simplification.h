@@ -409,11 +409,20 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   std::vector<std::pair<std::size_t, std::size_t> > pairs;
   // the labelling, and the Delaunay neighbour pairs straight from it (the dual's validity checks
   // run once, at the end)
+  // (after the first, only where samples moved: late iterations move a few percent of them)
+  std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
   auto relabel = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
-    sample_vertices.clear();
-    for(internal::Index i : samples) sample_vertices.push_back(vertex_of[i]);
-    dt.set_samples(sample_vertices);
+    if(dt.number_of_samples() == samples.size()) {
+      moves.clear();
+      for(std::size_t i = 0; i < samples.size(); ++i)
+        if(dt.samples()[i] != vertex_of[samples[i]]) moves.emplace_back(i, vertex_of[samples[i]]);
+      dt.move_samples(moves);
+    } else {
+      sample_vertices.clear();
+      for(internal::Index i : samples) sample_vertices.push_back(vertex_of[i]);
+      dt.set_samples(sample_vertices);
+    }
     pairs.clear();
     std::vector<std::size_t> label(nv);
     for(std::size_t i = 0; i < nv; ++i) label[i] = dt.label(vertex_of[i]);

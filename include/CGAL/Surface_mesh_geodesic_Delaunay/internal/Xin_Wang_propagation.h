@@ -248,9 +248,22 @@ public:
   /// whose distance decreased
   const std::vector<Index>& add_vertex_source_incrementally(Index v, Index label)
   {
+    const std::pair<Index, Index> source(v, label);
+    return add_vertex_sources_incrementally(&source, &source + 1);
+  }
+
+  /// adds the vertex sources (vertex, label) of `[first, last)` to the field together, in one
+  /// run (their windows prune each other as in a multi-source run), and returns the vertices
+  /// whose distance decreased.  The field may hold +infinity where the nearest old source is
+  /// to be found again: a source added here that is nearest there reaches it, since the field
+  /// prunes only where an old source is no farther.
+  template <class PairIterator>
+  const std::vector<Index>& add_vertex_sources_incrementally(PairIterator first, PairIterator last)
+  {
     if(!m_field_valid) throw std::logic_error("exact geodesics: no vertex field to add a source to");
-    if(v >= m_mesh.number_of_vertices())
-      throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
+    for(PairIterator it = first; it != last; ++it)
+      if(Index(it->first) >= m_mesh.number_of_vertices())
+        throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
     // the scratch of the last run, not the distances
     for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
     m_touched_halfedges.clear();
@@ -265,10 +278,13 @@ public:
     m_stats = Statistics();
     m_improved.clear();
     if(++m_field_run == 0) { std::fill(m_field_stamp.begin(), m_field_stamp.end(), 0); m_field_run = 1; }
-    m_vertex_sources.emplace_back(v, label);
     m_incremental = true;
-    relax_vertex(v, 0., label, null_index);
-    push_vertex_event(v, 0.);
+    for(PairIterator it = first; it != last; ++it) {
+      const Index v = Index(it->first), label = Index(it->second);
+      m_vertex_sources.emplace_back(v, label);
+      relax_vertex(v, 0., label, null_index);
+      push_vertex_event(v, 0.);
+    }
     run_queue();
     m_incremental = false;
     return m_improved;
