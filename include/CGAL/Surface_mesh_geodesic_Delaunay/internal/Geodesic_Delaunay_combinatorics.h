@@ -20,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -95,86 +96,121 @@ struct GD_soup_topology
   }
 };
 
-inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<GD_triangle>& tris)
+// `face_edges` (optional) receives, per triangle, the index in `edges` of its edge from corner k
+// to corner k + 1.  Flat arrays and small sorts instead of maps (bunny00, 75K triangles: 0.1 s
+// before, with a std::map per vertex link).
+inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<GD_triangle>& tris,
+                                             std::vector<std::array<std::size_t, 3> >* face_edges = nullptr)
 {
   GD_soup_topology r;
   r.number_of_vertices = nv;
-  // directed halfedges (min, max, backward?, triangle)
-  std::vector<std::array<std::size_t, 4> > hs;
-  hs.reserve(3 * tris.size());
-  for(std::size_t t = 0; t < tris.size(); ++t)
-    for(int k = 0; k < 3; ++k) {
-      const std::size_t a = tris[t][k], b = tris[t][(k + 1) % 3];
-      hs.push_back({{std::min(a, b), std::max(a, b), std::size_t(a > b), t}});
-    }
-  std::sort(hs.begin(), hs.end());
+  const std::size_t nh = 3 * tris.size();
+  // directed halfedges grouped by their smaller vertex (a counting sort), each group sorted by
+  // (larger vertex, backward?, triangle, corner)
+  struct Half { std::size_t hi, backward, t, k; };
+  std::vector<std::size_t> group(nv + 1, 0);
+  for(const GD_triangle& t : tris)
+    for(int k = 0; k < 3; ++k) ++group[std::min(t[k], t[(k + 1) % 3]) + 1];
+  for(std::size_t v = 0; v < nv; ++v) group[v + 1] += group[v];
+  std::vector<Half> hs(nh);
+  {
+    std::vector<std::size_t> cursor(group.begin(), group.end() - 1);
+    for(std::size_t t = 0; t < tris.size(); ++t)
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::size_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+        hs[cursor[std::min(a, b)]++] = Half{std::max(a, b), std::size_t(a > b), t, k};
+      }
+  }
+  if(face_edges) face_edges->assign(tris.size(), {{gd_none, gd_none, gd_none}});
   std::vector<std::vector<std::size_t> > border_out(nv);  // border halfedges x -> y, by x
-  for(std::size_t i = 0; i < hs.size();) {
-    std::size_t j = i;
-    std::size_t forward = 0, backward = 0;
-    while(j < hs.size() && hs[j][0] == hs[i][0] && hs[j][1] == hs[i][1]) {
-      (hs[j][2] ? backward : forward)++;
-      ++j;
+  for(std::size_t lo = 0; lo < nv; ++lo) {
+    const auto first = hs.begin() + std::ptrdiff_t(group[lo]), last = hs.begin() + std::ptrdiff_t(group[lo + 1]);
+    std::sort(first, last, [](const Half& x, const Half& y) {
+      return std::tie(x.hi, x.backward, x.t, x.k) < std::tie(y.hi, y.backward, y.t, y.k);
+    });
+    for(std::size_t i = group[lo]; i < group[lo + 1];) {
+      std::size_t j = i;
+      std::size_t forward = 0, backward = 0;
+      while(j < group[lo + 1] && hs[j].hi == hs[i].hi) {
+        (hs[j].backward ? backward : forward)++;
+        if(face_edges) (*face_edges)[hs[j].t][hs[j].k] = r.edges.size();
+        ++j;
+      }
+      r.edges.push_back({{lo, hs[i].hi}});
+      r.edge_incidences.push_back(j - i);
+      r.edge_manifold.push_back((j - i == 1) || (forward == 1 && backward == 1));
+      if(j - i == 1) {
+        // the triangle has a -> b; the border halfedge is b -> a
+        const std::size_t a = hs[i].backward ? hs[i].hi : lo;
+        const std::size_t b = hs[i].backward ? lo : hs[i].hi;
+        border_out[b].push_back(a);
+      }
+      i = j;
     }
-    r.edges.push_back({{hs[i][0], hs[i][1]}});
-    r.edge_incidences.push_back(j - i);
-    r.edge_manifold.push_back((j - i == 1) || (forward == 1 && backward == 1));
-    if(j - i == 1) {
-      // the triangle has a -> b; the border halfedge is b -> a
-      const std::size_t a = hs[i][2] ? hs[i][1] : hs[i][0];
-      const std::size_t b = hs[i][2] ? hs[i][0] : hs[i][1];
-      border_out[b].push_back(a);
-    }
-    i = j;
   }
 
-  // vertex links: in (a, b, c), the link of a has the edge b -> c
-  std::vector<std::vector<std::pair<std::size_t, std::size_t> > > link(nv);
+  // vertex links: in (a, b, c), the link of a has the edge b -> c (flat, in triangle order)
+  std::vector<std::size_t> link_begin(nv + 1, 0);
   for(const GD_triangle& t : tris)
-    for(int k = 0; k < 3; ++k) link[t[k]].push_back(std::make_pair(t[(k + 1) % 3], t[(k + 2) % 3]));
+    for(int k = 0; k < 3; ++k) ++link_begin[t[k] + 1];
+  for(std::size_t v = 0; v < nv; ++v) link_begin[v + 1] += link_begin[v];
+  std::vector<std::pair<std::size_t, std::size_t> > link(nh);
+  {
+    std::vector<std::size_t> cursor(link_begin.begin(), link_begin.end() - 1);
+    for(const GD_triangle& t : tris)
+      for(int k = 0; k < 3; ++k) link[cursor[t[k]]++] = std::make_pair(t[(k + 1) % 3], t[(k + 2) % 3]);
+  }
   r.vertex_used.assign(nv, false);
   r.vertex_manifold.assign(nv, true);
   r.rings.assign(nv, std::vector<std::size_t>());
   r.ring_closed.assign(nv, false);
+  std::vector<std::pair<std::size_t, std::size_t> > succ;   // the link edges by their tail
+  std::vector<std::size_t> heads;                            // their heads, sorted
   for(std::size_t v = 0; v < nv; ++v) {
-    const auto& l = link[v];
-    if(l.empty()) continue;
+    const std::size_t n = link_begin[v + 1] - link_begin[v];
+    if(n == 0) continue;
     r.vertex_used[v] = true;
-    std::map<std::size_t, std::size_t> succ, indeg;
-    bool ok = true;
-    for(const auto& e : l) {
-      if(!succ.emplace(e.first, e.second).second) ok = false;
-      if(++indeg[e.second] > 1) ok = false;
+    const auto l_first = link.begin() + std::ptrdiff_t(link_begin[v]), l_last = l_first + std::ptrdiff_t(n);
+    succ.assign(l_first, l_last);
+    std::sort(succ.begin(), succ.end());
+    heads.clear();
+    for(const auto& e : succ) heads.push_back(e.second);
+    std::sort(heads.begin(), heads.end());
+    bool ok = std::adjacent_find(heads.begin(), heads.end()) == heads.end();   // in-degree <= 1
+    for(std::size_t q = 1; q < n && ok; ++q)
+      if(succ[q].first == succ[q - 1].first) ok = false;                        // out-degree <= 1
+    // a path starts at the tail that is no head (the largest one if several: then not a disk)
+    std::size_t start = l_first->first, starts = 0;
+    for(std::size_t q = 0; q < n; ++q) {
+      if(q > 0 && succ[q].first == succ[q - 1].first) continue;
+      if(!std::binary_search(heads.begin(), heads.end(), succ[q].first)) { start = succ[q].first; ++starts; }
     }
-    std::size_t start = l.front().first;
-    std::size_t starts = 0;
-    for(const auto& s : succ)
-      if(indeg.count(s.first) == 0) { start = s.first; ++starts; }
     if(starts > 1) ok = false;
     std::vector<std::size_t> ring;
     if(ok) {
       std::size_t x = start;
       ring.push_back(x);
-      for(std::size_t steps = 0; steps <= l.size(); ++steps) {
-        auto it = succ.find(x);
-        if(it == succ.end()) break;
+      for(std::size_t steps = 0; steps <= n; ++steps) {
+        const auto it = std::lower_bound(succ.begin(), succ.end(), std::make_pair(x, std::size_t(0)));
+        if(it == succ.end() || it->first != x) break;
         x = it->second;
         if(x == start) break;
         ring.push_back(x);
       }
       const bool closed = (starts == 0);
       // one chain must use every link edge: a cycle has |l| vertices, a path |l| + 1
-      if(ring.size() != (closed ? l.size() : l.size() + 1)) ok = false;
+      if(ring.size() != (closed ? n : n + 1)) ok = false;
       r.ring_closed[v] = closed && ok;
     }
     r.vertex_manifold[v] = ok;
-    if(ok) r.rings[v] = ring;
+    if(ok) r.rings[v] = std::move(ring);
     else {
       // the neighbours, unordered
-      for(const auto& e : l) { ring.push_back(e.first); ring.push_back(e.second); }
+      ring.clear();
+      for(auto it = l_first; it != l_last; ++it) { ring.push_back(it->first); ring.push_back(it->second); }
       std::sort(ring.begin(), ring.end());
       ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      r.rings[v] = ring;
+      r.rings[v] = std::move(ring);
     }
   }
 
@@ -188,7 +224,7 @@ inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<G
       std::vector<std::size_t> loop;
       std::size_t x = x0;
       bool closed = false;
-      for(std::size_t steps = 0; steps <= hs.size(); ++steps) {
+      for(std::size_t steps = 0; steps <= nh; ++steps) {
         if(used_out[x] >= border_out[x].size()) break;
         loop.push_back(x);
         const std::size_t y = border_out[x][used_out[x]++];
@@ -231,14 +267,12 @@ struct GD_mesh
   {
     number_of_vertices = nv;
     faces = std::move(tris);
-    topology = gd_analyse_triangles(nv, faces);
+    topology = gd_analyse_triangles(nv, faces, &face_edges);
     const std::size_t ne = topology.edges.size();
     edge_faces.assign(ne, {{gd_none, gd_none}});
-    face_edges.assign(faces.size(), {{gd_none, gd_none, gd_none}});
     for(std::size_t f = 0; f < faces.size(); ++f)
       for(int k = 0; k < 3; ++k) {
-        const std::size_t e = topology.edge_index(faces[f][k], faces[f][(k + 1) % 3]);
-        face_edges[f][k] = e;
+        const std::size_t e = face_edges[f][k];
         if(edge_faces[e][0] == gd_none) edge_faces[e][0] = f; else edge_faces[e][1] = f;
       }
     std::vector<std::size_t> degree(nv + 1, 0);
