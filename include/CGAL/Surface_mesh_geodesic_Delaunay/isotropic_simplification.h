@@ -460,7 +460,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     const auto t_iteration = std::chrono::steady_clock::now();
     const std::size_t moved = evolution.apply(samples, step, rule.independent_moves);
     if(moved == 0) break;
-    relabel();
+    // the new labelling on one thread, the candidate runs it will most likely ask for on the
+    // others (planned with the old Delaunay pairs; the output does not depend on it)
+    result.seconds_candidates += evolution.prefetch(samples, pairs, rule, relabel);
     step = evaluate();
     ++result.iterations;
     result.moved_samples.push_back(moved);

@@ -15,7 +15,9 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Xin_Wang_propagation.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -168,6 +170,53 @@ public:
     return step;
   }
 
+  // The runs the next `evaluate()` will most likely need, done while `concurrent()` (the new
+  // labelling, which gives the new Delaunay pairs) runs on the first thread: they are planned
+  // with the old pairs `old_pairs` and the new positions, so they miss only where a sample's
+  // neighbours change; `evaluate()` then runs what is still missing.  A run's distances do not
+  // depend on where it stops (the same buckets in the same order, cut later or earlier), so
+  // the scores, hence the output, are the same as without this; the job list does not depend on
+  // the number of threads either.  Returns the wall time spent after `concurrent()` returned.
+  template <class Concurrent>
+  double prefetch(const std::vector<Index>& samples,
+                  const std::vector<std::pair<std::size_t, std::size_t> >& old_pairs,
+                  const Evolution_rule& rule, Concurrent concurrent)
+  {
+    const std::size_t m = samples.size();
+    build_neighbours(m, old_pairs);
+    build_candidates(samples, rule.ring_depth);
+    build_targets(m);
+    prepare_runs(m);
+    std::vector<std::size_t> jobs;
+    for(std::size_t j = 0; j < m; ++j)
+      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j])) jobs.push_back(j);
+    m_prefetched.assign(m, 0);
+    for(std::size_t j : jobs) m_prefetched[j] = 1;
+    std::atomic<std::size_t> next(0);
+    std::exception_ptr failure;
+    std::chrono::steady_clock::time_point concurrent_end = std::chrono::steady_clock::now();
+    auto work = [&](Xin_Wang_propagation& engine) {
+      for(std::size_t k = next++; k < jobs.size(); k = next++) run_one(samples, jobs[k], engine);
+    };
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel num_threads(m_threads)
+    {
+      const std::size_t t = std::size_t(omp_get_thread_num());
+      if(t == 0) {
+        try { concurrent(); } catch(...) { failure = std::current_exception(); next = jobs.size(); }
+        concurrent_end = std::chrono::steady_clock::now();
+      }
+      work(*m_engines[t]);
+    }
+#else
+    concurrent();
+    concurrent_end = std::chrono::steady_clock::now();
+    work(*m_engines[0]);
+#endif
+    if(failure) std::rethrow_exception(failure);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - concurrent_end).count();
+  }
+
   // moves the samples to their proposals; a proposal already held (by a sample that stays, or
   // by an earlier sample's move) is refused, so samples never merge; with independent moves a
   // sample moves only if no Delaunay neighbour with a larger gain (ties: smaller index) moves.
@@ -308,9 +357,8 @@ private:
     return true;
   }
 
-  void run_all(const std::vector<Index>& samples, Step& step)
+  void prepare_runs(std::size_t m)
   {
-    const std::size_t m = samples.size();
     if(m_cache.size() != m) m_cache.assign(m, Cached_run());
     while(m_engines.size() < m_threads) {
       m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
@@ -318,6 +366,30 @@ private:
       // (bunny00, 2000 samples: 0.80 -> 0.72 ms a run)
       m_engines.back()->set_bucket_width_factor(0.5);
     }
+  }
+
+  // the run from sample j to its targets, kept in j's cache entry
+  void run_one(const std::vector<Index>& samples, std::size_t j, Xin_Wang_propagation& engine)
+  {
+    engine.clear();
+    engine.add_vertex_source(samples[j], 0);
+    engine.set_target_vertices(m_targets[j]);
+    engine.propagate();
+    Cached_run& run = m_cache[j];
+    run.source = samples[j];
+    run.settled.clear();
+    for(Index v : engine.touched_vertices()) {
+      const double d = engine.distance(v);
+      if(std::isfinite(d)) run.settled.emplace_back(v, d);
+    }
+    std::sort(run.settled.begin(), run.settled.end());
+    run.settled.erase(std::unique(run.settled.begin(), run.settled.end()), run.settled.end());
+  }
+
+  void run_all(const std::vector<Index>& samples, Step& step)
+  {
+    const std::size_t m = samples.size();
+    prepare_runs(m);
     std::vector<char> ran(m, 0);
     const long long mm = static_cast<long long>(m);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
@@ -327,29 +399,20 @@ private:
       const std::size_t j = std::size_t(jj);
       if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) continue;
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-      Xin_Wang_propagation& engine = *m_engines[std::size_t(omp_get_thread_num())];
+      run_one(samples, j, *m_engines[std::size_t(omp_get_thread_num())]);
 #else
-      Xin_Wang_propagation& engine = *m_engines[0];
+      run_one(samples, j, *m_engines[0]);
 #endif
-      engine.clear();
-      engine.add_vertex_source(samples[j], 0);
-      engine.set_target_vertices(m_targets[j]);
-      engine.propagate();
-      Cached_run& run = m_cache[j];
-      run.source = samples[j];
-      run.settled.clear();
-      for(Index v : engine.touched_vertices()) {
-        const double d = engine.distance(v);
-        if(std::isfinite(d)) run.settled.emplace_back(v, d);
-      }
-      std::sort(run.settled.begin(), run.settled.end());
-      run.settled.erase(std::unique(run.settled.begin(), run.settled.end()), run.settled.end());
       ran[j] = 1;
     }
+    // the runs done ahead (prefetch()) are runs, not reuses (and count twice if run again)
+    const bool prefetched = m_prefetched.size() == m;
     for(std::size_t j = 0; j < m; ++j) {
-      if(ran[j]) ++step.runs;
-      else if(!m_targets[j].empty()) ++step.reused;
+      const bool ahead = prefetched && m_prefetched[j];
+      step.runs += std::size_t(ran[j]) + std::size_t(ahead);
+      if(!ran[j] && !ahead && !m_targets[j].empty()) ++step.reused;
     }
+    m_prefetched.clear();
   }
 
   // exact distance from sample j's vertex to v (+infinity if j's run did not settle v)
@@ -371,6 +434,7 @@ private:
   std::vector<std::vector<Index> > m_targets;
   std::vector<Cached_run> m_cache;
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
+  std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
 };
 
 } // namespace internal
