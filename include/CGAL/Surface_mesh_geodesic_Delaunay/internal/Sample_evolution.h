@@ -173,10 +173,12 @@ public:
   // The runs the next `evaluate()` will most likely need, done while `concurrent()` (the new
   // labelling, which gives the new Delaunay pairs) runs on the first thread: they are planned
   // with the old pairs `old_pairs` and the new positions, so they miss only where a sample's
-  // neighbours change; `evaluate()` then runs what is still missing.  A run's distances do not
-  // depend on where it stops (the same buckets in the same order, cut later or earlier), so
-  // the scores, hence the output, are the same as without this; the job list does not depend on
-  // the number of threads either.  Returns the wall time spent after `concurrent()` returned.
+  // neighbours change; `evaluate()` then runs what is still missing.  A run's distances hardly
+  // depend on where it stops (the same buckets in the same order, cut later or earlier; a
+  // vertex final at the earlier cut can only change by the rounding that the bucket clamp
+  // absorbs), so the scores and the output stay the same (bunny00 -> 2,000: byte-identical);
+  // the job list does not depend on the number of threads, so neither does the output.
+  // Returns the wall time spent after `concurrent()` returned.
   template <class Concurrent>
   double prefetch(const std::vector<Index>& samples,
                   const std::vector<std::pair<std::size_t, std::size_t> >& old_pairs,
