@@ -116,6 +116,8 @@ smgd_add_cli_test(geodesic_delaunay)
 # determinism and thread-count invariance, the visitor, bad input; test_reliability.cpp: random
 # meshes against SMSP, scale invariance, calls from several threads
 smgd_add_test_executable(test_isotropic_simplification test_isotropic_simplification.cpp test_reliability.cpp)
+# the output's shape figures, the same as the benchmark tables'
+target_include_directories(test_isotropic_simplification PRIVATE "${PROJECT_SOURCE_DIR}/benchmark")
 
 smgd_add_cli_test(isotropic_simplification)
 

@@ -10,6 +10,8 @@
 #include <smgd_support/smsp_sources.h>
 #include <smgd_support/topology.h>
 
+#include "mesh_quality.h"   // benchmark/: the shape figures of the benchmark tables
+
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
@@ -356,20 +358,6 @@ TEST(Interface, bad_input_is_refused_with_a_message)
 TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
 {
   const Mesh& m = cached_mesh("elephant");
-  auto quality = [](const Mesh& out) {
-    double qmin = 1, qsum = 0;
-    for(auto f : faces(out)) {
-      auto h = halfedge(f, out);
-      const Point &a = out.point(source(h, out)), &b = out.point(target(h, out)), &c = out.point(target(next(h, out), out));
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
-                   lc = std::sqrt(CGAL::squared_distance(a, b));
-      const double s = (la + lb + lc) / 2, area = std::sqrt(std::max(0., s * (s - la) * (s - lb) * (s - lc)));
-      const double q = 2 * std::sqrt(3.) * (area / s) / std::max({la, lb, lc});
-      qmin = std::min(qmin, q);
-      qsum += q;
-    }
-    return std::make_pair(qmin, qsum / double(num_faces(out)));
-  };
   Mesh raw, optimised;
   SMGD::isotropic_simplification(m, raw, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
   const auto r = SMGD::isotropic_simplification(m, optimised, P::number_of_vertices(400));
@@ -377,9 +365,9 @@ TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
   EXPECT_EQ(num_vertices(raw), num_vertices(optimised));
   EXPECT_EQ(component_topology(optimised), component_topology(m));
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(optimised));
-  const auto q0 = quality(raw), q1 = quality(optimised);
-  EXPECT_GT(q1.second, q0.second);
-  EXPECT_GT(q1.first, q0.first);
+  const smgd_bench::Mesh_quality q0 = smgd_bench::shape_quality(raw), q1 = smgd_bench::shape_quality(optimised);
+  EXPECT_GT(q1.q_avg, q0.q_avg);
+  EXPECT_GT(q1.q_min, q0.q_min);
 }
 
 // the treatment of the worst triangles (angle flips, then the vertices of the triangles short
@@ -391,23 +379,6 @@ TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
 TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 {
   const Mesh& m = cached_mesh("elephant");
-  auto smallest_angle_and_qmin = [](const Mesh& out) {
-    double angle = 180, qmin = 1;
-    for(auto f : faces(out)) {
-      auto h = halfedge(f, out);
-      const Point &a = out.point(source(h, out)), &b = out.point(target(h, out)), &c = out.point(target(next(h, out), out));
-      const Point* p[3] = {&a, &b, &c};
-      for(int i = 0; i < 3; ++i) {
-        const K::Vector_3 u = *p[(i + 1) % 3] - *p[i], v = *p[(i + 2) % 3] - *p[i];
-        angle = std::min(angle, std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v) * 180 / std::acos(-1.));
-      }
-      const double la = std::sqrt(CGAL::squared_distance(b, c)), lb = std::sqrt(CGAL::squared_distance(c, a)),
-                   lc = std::sqrt(CGAL::squared_distance(a, b));
-      const double twice_area = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length());
-      qmin = std::min(qmin, 2 * std::sqrt(3.) * (twice_area / (la + lb + lc)) / std::max({la, lb, lc}));
-    }
-    return std::make_pair(angle, qmin);
-  };
   // the rounds of flips and relaxation alone, as the library runs them
   Mesh rounds_only;
   SMGD::isotropic_simplification(m, rounds_only, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
@@ -423,10 +394,10 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   }
   Mesh out;
   SMGD::isotropic_simplification(m, out, P::number_of_vertices(400));
-  const auto before = smallest_angle_and_qmin(rounds_only), after = smallest_angle_and_qmin(out);
-  EXPECT_LT(before.first, 20.);
-  EXPECT_GE(after.first, 30.);
-  EXPECT_GE(after.second, 0.6);
+  const smgd_bench::Mesh_quality before = smgd_bench::shape_quality(rounds_only), after = smgd_bench::shape_quality(out);
+  EXPECT_LT(before.min_angle_degrees, 20.);
+  EXPECT_GE(after.min_angle_degrees, 30.);
+  EXPECT_GE(after.q_min, 0.6);
   EXPECT_EQ(num_vertices(out), num_vertices(rounds_only));
   EXPECT_EQ(component_topology(out), component_topology(m));
   EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));

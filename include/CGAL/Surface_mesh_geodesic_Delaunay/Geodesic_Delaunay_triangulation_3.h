@@ -304,9 +304,11 @@ public:
   /// moves samples: `moves` is a range of `std::pair<std::size_t, vertex_descriptor>`, (sample
   /// index, its new vertex).  The labelling is then the one `set_samples()` would compute (the
   /// same distances; labels may differ where two samples are exactly as near), found again only
-  /// where it can change: the cells of the moved samples and of the samples around them are
-  /// cleared, and one propagation from those samples fills them, pruned wherever a sample that
-  /// stays is no farther.  When that region would hold most vertices, every vertex is relabelled.
+  /// where it can change: the cells of the moved samples and of the samples whose cells come
+  /// within two mesh edges of them are cleared, and one propagation from those samples fills
+  /// them, pruned wherever a sample that stays is no farther.  This relies on every cell that
+  /// touches a moved cell having a vertex within those two edges (see the manual, "incremental
+  /// relabelling").  When that region would hold most vertices, every vertex is relabelled.
   template <class MoveRange>
   void move_samples(const MoveRange& moves)
   {
