@@ -84,8 +84,10 @@ struct Isotropic_simplification_result
   /// candidates' distances for the next moves
   std::vector<double> seconds_per_iteration;
   /// seconds spent in the multi-source labelling and Delaunay structure, over all iterations
+  /// (after the first, on one thread while the other threads start the candidates' runs)
   double seconds_labelling = 0;
-  /// seconds spent computing the candidates' distances, over all iterations
+  /// seconds spent computing the candidates' distances, over all iterations, beyond the time
+  /// they overlap with the labelling
   double seconds_candidates = 0;
   /// seconds spent repairing the final triangulation
   double seconds_repair = 0;
