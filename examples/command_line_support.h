@@ -134,7 +134,22 @@ inline void check_off_header(const std::string& path)
     while(pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos])) && head[pos] != '#') ++pos;
     return head.substr(start, pos - start);
   };
-  const std::string magic = next_token();
+  // the keyword as CGAL 5.5 reads it: the first character after the comment lines and the
+  // letters and digits after it; the character that ends it is consumed, so "OFF:" is "OFF"
+  // (found by the fuzz target: an "OFF:" file with a vertex index -1 reached CGAL's cast)
+  const std::string magic = [&]() {
+    for(;;) {
+      while(pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
+      if(pos < head.size() && head[pos] == '#') { while(pos < head.size() && head[pos] != '\n') ++pos; continue; }
+      break;
+    }
+    if(pos >= head.size()) return std::string();
+    const std::size_t start = pos++;
+    while(pos < head.size() && std::isalnum(static_cast<unsigned char>(head[pos]))) ++pos;
+    const std::string keyword = head.substr(start, pos - start);
+    if(pos < head.size()) ++pos;
+    return keyword;
+  }();
   if(magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
   if(magic.find('n') != std::string::npos) next_token();  // nOFF: the dimension comes first
   unsigned long long count[2] = {0, 0};

@@ -82,6 +82,11 @@ file(WRITE "${WORK}/huge_corners.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3555555
 file(WRITE "${WORK}/huge_index.off" "OFF\n4 4 0\n${tet_points}3 0 2 1\n3 0 21333333333333333333333333333 3\n3 0 3 2\n3 1 2 3\n")
 run_case(huge_index_d "${DISTANCES}" geodesic_distances error "face 1 refers to a vertex that does not exist" "${D}"
          "${WORK}/huge_index.off" --source-vertices 0 --output "${D}")
+# the keyword ends at its first character that is neither a letter nor a digit, as CGAL reads
+# it: "OFF:" is OFF, and its face lines are checked too (found by the fuzz target)
+file(WRITE "${WORK}/colon_keyword.off" "OFF:\n4 4 0\n${tet_points}3 0 2 1\n3 0 -01 3\n3 0 3 2\n3 1 2 3\n")
+run_case(colon_keyword_d "${DISTANCES}" geodesic_distances error "face 1 refers to a vertex that does not exist" "${D}"
+         "${WORK}/colon_keyword.off" --source-vertices 0 --output "${D}")
 # binary OFF with little-endian counts (as ../shared/meshes/amo.off; the format is big-endian)
 run_case(little_endian_d "${DISTANCES}" geodesic_distances error "little-endian counts, 4 vertices and 4 faces" "${D}"
          "${CMAKE_CURRENT_LIST_DIR}/inputs/little_endian_binary.off" --source-vertices 0 --output "${D}")
