@@ -359,11 +359,7 @@ public:
     m_heaps_valid = false;
     for(std::size_t v = 0; v < n; ++v)
       if(m_label[v] != no_sample() && kind[m_label[v]] != 0) { m_distance[v] = infinity(); m_label[v] = no_sample(); }
-    if(!m_incremental) m_incremental.reset(new internal::Xin_Wang_propagation(m_geodesics.engine().mesh()));
-    std::vector<internal::Index> l(n);
-    for(std::size_t i = 0; i < n; ++i)
-      l[i] = (m_label[i] == no_sample()) ? internal::null_index : internal::Index(m_label[i]);
-    m_incremental->set_vertex_field(m_distance, l);
+    load_field_into_incremental_engine();
     std::vector<std::pair<internal::Index, internal::Index> > sources;
     for(std::size_t s = 0; s < m_samples.size(); ++s)
       if(kind[s] != 0) sources.emplace_back(internal::Index(m_sample_index[s]), internal::Index(s));
@@ -371,7 +367,7 @@ public:
       m_distance[v] = m_incremental->distance(v);
       m_label[v] = std::size_t(m_incremental->nearest_source(v));
     }
-    m_incremental_synced = true;   // the engine's field is ours
+    m_incremental_synced = true;   // the engine's field is ours again
   }
 
   /// the samples, in the order of their indices
@@ -762,22 +758,24 @@ private:
     m_dirty = true;
     const std::size_t vi = m_sample_index[s];
     if(m_distance[vi] == 0) return;   // the vertex of another sample: nothing to win
-    if(!m_incremental) {
-      m_incremental.reset(new internal::Xin_Wang_propagation(m_geodesics.engine().mesh()));
-      m_incremental_synced = false;
-    }
-    if(!m_incremental_synced) {
-      std::vector<internal::Index> l(m_label.size());
-      for(std::size_t i = 0; i < l.size(); ++i)
-        l[i] = (m_label[i] == no_sample()) ? internal::null_index : internal::Index(m_label[i]);
-      m_incremental->set_vertex_field(m_distance, l);
-      m_incremental_synced = true;
-    }
+    if(!m_incremental || !m_incremental_synced) load_field_into_incremental_engine();
     for(internal::Index v : m_incremental->add_vertex_source_incrementally(internal::Index(vi), internal::Index(s))) {
       m_distance[v] = m_incremental->distance(v);
       m_label[v] = s;
       push(v);
     }
+  }
+
+  // copies our distances and labels into the incremental engine (a second engine on the same
+  // intrinsic mesh, made when first needed), O(V)
+  void load_field_into_incremental_engine()
+  {
+    if(!m_incremental) m_incremental.reset(new internal::Xin_Wang_propagation(m_geodesics.engine().mesh()));
+    std::vector<internal::Index> l(m_label.size());
+    for(std::size_t i = 0; i < l.size(); ++i)
+      l[i] = (m_label[i] == no_sample()) ? internal::null_index : internal::Index(m_label[i]);
+    m_incremental->set_vertex_field(m_distance, l);
+    m_incremental_synced = true;
   }
 
   typedef std::pair<double, std::size_t> Heap_entry;

@@ -264,17 +264,7 @@ public:
     for(PairIterator it = first; it != last; ++it)
       if(Index(it->first) >= m_mesh.number_of_vertices())
         throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
-    // the scratch of the last run, not the distances
-    for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
-    m_touched_halfedges.clear();
-    m_windows.clear();
-    m_free.clear();
-    m_kept.clear();
-    m_queue = decltype(m_queue)();
-    m_buckets.clear();
-    m_bucket_current = 0;
-    m_bucket_width = std::max(m_bucket_factor * m_mesh.mean_edge_length(), 1e-300);
-    m_live = 0;
+    reset_run_scratch();   // not the distances: they are the field
     m_stats = Statistics();
     m_improved.clear();
     if(++m_field_run == 0) { std::fill(m_field_stamp.begin(), m_field_stamp.end(), 0); m_field_run = 1; }
@@ -461,9 +451,13 @@ private:
     if(!m_vertex_parent.empty())
       for(Index v : m_touched_vertices) m_vertex_parent[v] = null_index;
     m_touched_vertices.clear();
-    for(Index h : m_touched_halfedges) {
-      m_hstate[h] = Halfedge_state();
-    }
+    reset_run_scratch();
+  }
+
+  // what a run leaves besides the vertex results: halfedge states, windows, the queue
+  void reset_run_scratch()
+  {
+    for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
     m_touched_halfedges.clear();
     m_windows.clear();
     m_free.clear();
