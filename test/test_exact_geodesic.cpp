@@ -368,7 +368,9 @@ TEST(Exact_geodesics, invariant_under_rigid_motion_and_scaling)
   Geodesics g0(base);
   g0.add_sources(src);
   const double c = std::cos(0.7), s = std::sin(0.7);
-  for(double scale : {1e-6, 1.0, 1e6}) {
+  // (1e-40 and 1e40 lie beyond float range: the propagation's float bounds are relative to the
+  // mesh's size)
+  for(double scale : {1e-40, 1e-6, 1.0, 1e6, 1e40}) {
     Mesh m = base;
     for(vertex_descriptor v : vertices(m)) {
       const Point& p = base.point(v);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -59,13 +60,19 @@ class Xin_Wang_propagation
     Index label;     // index of the original source
     Index parent;    // parent window, or null_index when emitted by a (pseudo-)source
     Index origin;    // pseudo-source vertex when parent == null_index (null for a face source)
-    Index next;      // next pending window on the same halfedge (EDGE_BATCHED)
+    Index next;      // next pending window on the same halfedge (EDGE_BATCHED), or no_window
     bool may_hold_source; // the cone from the image to the interval may contain a face source
   };
 
+  // A queued window, halfedge batch or vertex.  The key is a float rounded
+  // down from the distance: a lower bound, which is all the order, the stop
+  // radius and the target test need (12 bytes: with many sources the queue
+  // holds a good part of a run's memory).  Two keys of one vertex within an
+  // ulp can both look current: the vertex then emits twice, which is wasted
+  // work, not a wrong answer.
   struct Event
   {
-    double key;
+    float key;
     Index id;  // window id (ICH) or halfedge id (EDGE_BATCHED), or vertex | vertex_bit
     Index hint = null_index;  // EDGE_BATCHED: a window of the batch, to prefetch
     bool operator>(const Event& o) const { return key > o.key || (key == o.key && id > o.id); }
@@ -123,6 +130,11 @@ public:
       m_label(mesh.number_of_vertices(), null_index),
       m_hstate(mesh.number_of_halfedges())
   {
+    int exponent = 0;
+    const double mean = mesh.mean_edge_length();
+    if(mean > 0 && std::isfinite(mean)) std::frexp(mean, &exponent);
+    m_unit = std::ldexp(1., exponent);
+    m_inv_unit = std::ldexp(1., -exponent);
     if(mesh.number_of_vertices() >= std::size_t(vertex_bit))
       throw std::length_error("Xin_Wang_propagation: too many vertices");
   }
@@ -289,8 +301,9 @@ private:
     if(m_algorithm == BUCKETED) run_buckets(targets, stop_key);
     while(!m_queue.empty()) {
       const Event e = m_queue.top();
-      if(e.key > m_max_distance) { stop_key = m_max_distance; break; }
-      if(!targets.empty() && targets.all_final(e.key, m_dist, m_touched_vertices.size())) { stop_key = e.key; break; }
+      const double lower = distance_of_key(e.key);
+      if(lower > m_max_distance) { stop_key = m_max_distance; break; }
+      if(!targets.empty() && targets.all_final(lower, m_dist, m_touched_vertices.size())) { stop_key = lower; break; }
       m_queue.pop();
       // With many sources the front is spread over the whole mesh: fetch the
       // next batch's halfedge state and one of its windows while this one runs.
@@ -303,7 +316,7 @@ private:
       }
       if(e.id & vertex_bit) {
         const Index v = e.id & ~vertex_bit;
-        if(e.key == m_dist[v]) process_vertex(v);
+        if(e.key == key_of(m_dist[v])) process_vertex(v);
       } else if(m_algorithm == ICH) {
         process_window(e.id);
       } else {
@@ -322,12 +335,12 @@ private:
           if(!(e.id & vertex_bit)) release(e.id);
         }
       } else {
-        for(Index h : m_touched_halfedges) {
+        for_each_touched_halfedge([&](Index h) {
           Halfedge_state& hs = m_hstate[h];
-          for(Index id = hs.pending_head; id != null_index; id = m_windows[id].next) release(id);
-          hs.pending_head = null_index;
-          hs.pending_key = infinity;
-        }
+          for(Index id = hs.pending_head(); id != no_window; id = m_windows[id].next) release(id);
+          hs.set_pending_head(no_window);
+          hs.pending_key = std::numeric_limits<float>::infinity();
+        });
         m_queue = decltype(m_queue)();
         m_buckets.clear();
       }
@@ -457,8 +470,12 @@ private:
   // what a run leaves besides the vertex results: halfedge states, windows, the queue
   void reset_run_scratch()
   {
-    for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
+    if(m_all_touched) std::fill(m_hstate.begin(), m_hstate.end(), Halfedge_state());
+    else for(Index h : m_touched_halfedges) m_hstate[h] = Halfedge_state();
     m_touched_halfedges.clear();
+    m_all_touched = false;
+    for(Index h : m_slotted_halfedges) m_halfedge_slot[h] = 0;
+    m_slotted_halfedges.clear();
     m_windows.clear();
     m_free.clear();
     m_kept.clear();
@@ -497,10 +514,10 @@ private:
         if(i + 8 < n) prefetch_batch_early(m_bucket_work[i + 8]);
         if(i + 4 < n) prefetch_batch_late(m_bucket_work[i + 4]);
         const Event& e = m_bucket_work[i];
-        if(e.key > m_max_distance) continue;  // left pending; released at the end
+        if(distance_of_key(e.key) > m_max_distance) continue;  // left pending; released at the end
         if(e.id & vertex_bit) {
           const Index v = e.id & ~vertex_bit;
-          if(e.key == m_dist[v]) process_vertex(v);
+          if(e.key == key_of(m_dist[v])) process_vertex(v);
         } else {
           process_halfedge(e.id, e.key);
         }
@@ -534,8 +551,8 @@ private:
     if(b != null_index) prefetch(&m_hstate[b]);
     if(o != null_index) m_mesh.prefetch(Intrinsic_mesh::prev(o));
     prefetch(&m_dist[m_mesh.apex(h)]);
-    const Index head = m_hstate[h].pending_head;  // (the state was fetched 4 events ago)
-    if(head != null_index && head != e.hint) prefetch(&m_windows[head]);
+    const Index head = m_hstate[h].pending_head();  // (the state was fetched 4 events ago)
+    if(head != no_window && head != e.hint) prefetch(&m_windows[head]);
   }
 
   // Stable LSD radix sort on the id (three 11-bit passes; a pass whose digit
@@ -575,7 +592,7 @@ private:
       m_windows[id] = w;
       return id;
     }
-    if(m_windows.size() >= std::size_t(vertex_bit))
+    if(m_windows.size() >= std::size_t(no_window))
       throw std::length_error("exact geodesics: too many windows");
     m_windows.push_back(w);
     return Index(m_windows.size() - 1);
@@ -587,13 +604,13 @@ private:
     if(!m_keep_windows) m_free.push_back(id);
   }
 
-  void push(double key, Index id, Index hint = null_index)
+  void push(float key, Index id, Index hint = null_index)
   {
     if(m_algorithm == BUCKETED) {
       // keys never fall below the bucket being processed (children are farther
       // than their parents); the clamp only guards against rounding
-      const double b = std::floor(key / m_bucket_width);
-      std::size_t i = b < double(max_buckets) ? std::size_t(b) : max_buckets;
+      const double b = std::floor(distance_of_key(key) / m_bucket_width);
+      std::size_t i = b < double(max_buckets) ? (b > 0 ? std::size_t(b) : 0) : max_buckets;
       i = std::max(i, m_bucket_current);
       if(i >= m_buckets.size()) m_buckets.resize(i + 1);
       m_buckets[i].push_back(Event{key, id, hint});
@@ -606,7 +623,7 @@ private:
   void push_vertex_event(Index v, double d)
   {
     if(d > m_max_distance) return;
-    push(d, v | vertex_bit);
+    push(key_of(d), v | vertex_bit);
   }
 
   // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
@@ -645,7 +662,81 @@ private:
 
   void touch_halfedge(Index h)
   {
-    if(!m_hstate[h].touched) { m_hstate[h].touched = Index(m_touched_halfedges.size() + 1); m_touched_halfedges.push_back(h); }
+    Halfedge_state& hs = m_hstate[h];
+    if(hs.touched()) return;
+    hs.pending |= touched_bit;
+    // Past a quarter of the halfedges the list is dropped: the next reset
+    // clears all states (cheaper then, and 4 bytes a halfedge less).
+    if(m_all_touched) return;
+    if(m_touched_halfedges.size() >= m_hstate.size() / 4) {
+      m_all_touched = true;
+      std::vector<Index>().swap(m_touched_halfedges);
+      return;
+    }
+    m_touched_halfedges.push_back(h);
+  }
+
+  template <class F>
+  void for_each_touched_halfedge(const F& f)
+  {
+    if(!m_all_touched) { for(Index h : m_touched_halfedges) f(h); return; }
+    for(std::size_t h = 0; h < m_hstate.size(); ++h)
+      if(m_hstate[h].touched()) f(Index(h));
+  }
+
+  // Float bounds of the halfedge state (see Halfedge_state): the nearest float, then one step
+  // outwards, always (a bound one ulp looser than needed; a test for which way the rounding
+  // went mispredicts half the time and cost 15% of a single-source run).  The step is taken
+  // on the bits: std::nextafter is a library call, and this runs for every window offered.
+  static float step_magnitude(float f, int step)
+  {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    bits = std::uint32_t(std::int64_t(bits) + step);
+    std::memcpy(&f, &bits, sizeof bits);
+    return f;
+  }
+  static float round_up(double d)
+  {
+    if(!(d <= double(std::numeric_limits<float>::max()))) return std::numeric_limits<float>::infinity();
+    const float f = float(d);
+    if(f > 0) return step_magnitude(f, +1);
+    return double(f) >= d ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+  }
+  static float round_down(double d)
+  {
+    if(d >= double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::max();
+    const float f = float(d);
+    if(f > 0) return step_magnitude(f, -1);
+    return double(f) <= d ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());  // 0 stays 0
+  }
+  static float round_nearest(double x)
+  {
+    const double big = std::numeric_limits<float>::max();
+    return x > big ? std::numeric_limits<float>::infinity()
+                   : (x < -big ? -std::numeric_limits<float>::infinity() : float(x));
+  }
+  // The floats hold distances and crossings in units of m_unit, a power of
+  // two near the mean edge length: scaling by it is exact, and it keeps them
+  // far from the float range's ends whatever the mesh's size (a mesh scaled
+  // by a power of two gets the same floats).
+  float key_of(double d) const { return round_down(d * m_inv_unit); }
+  double distance_of_key(float key) const { return double(key) * m_unit; }
+  float apex_bound(double d) const { return round_up(d * m_inv_unit); }
+  double recorded_distance(float f) const { return double(f) * m_unit; }
+  float crossing_of(double x) const { return round_nearest(x * m_inv_unit); }
+
+  // One angle, one split against the recorded crossing `best_x` (rounded to
+  // float: within 2^-24 relative of the winner's, 2^-150 absolute): a window
+  // crossing within twice that of it keeps both children.  Keeping is always
+  // safe; only pruning needs the side to be certain.  (An infinite record
+  // decides nothing: NaN comparisons.)
+  void one_split(double xs, float best_x, bool& left, bool& right) const
+  {
+    const double x = xs * m_inv_unit, bx = best_x;
+    const double tol = std::abs(bx) * 0x1p-23 + 0x1p-149;
+    if(x < bx - tol) right = false;
+    else if(x > bx + tol) left = false;
   }
 
   // Xin-Wang filter on the two endpoints v1 = source(h), v2 = target(h) of the
@@ -871,7 +962,7 @@ private:
     if(m_algorithm == ICH) {
       if(!prune_by_vertices(w)) return;
       const double key = window_key(w);
-      if(key <= m_max_distance) push(key, allocate(w));
+      if(key <= m_max_distance) push(key_of(key), allocate(w));
       return;
     }
     // EDGE_BATCHED: the vertex filters run when the batch is propagated (and,
@@ -883,9 +974,10 @@ private:
     const Index id = allocate(w);
     touch_halfedge(h);
     Halfedge_state& hs = m_hstate[h];
-    m_windows[id].next = hs.pending_head;
-    hs.pending_head = id;
-    if(key < hs.pending_key) { hs.pending_key = key; push(key, h, id); }
+    m_windows[id].next = hs.pending_head();
+    hs.set_pending_head(id);
+    const float lower = key_of(key);
+    if(lower < hs.pending_key) { hs.pending_key = lower; push(lower, h, id); }
   }
 
   void process_vertex(Index v)
@@ -913,8 +1005,9 @@ private:
       const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
       touch_halfedge(h);
       Halfedge_state& best = m_hstate[h];
-      if(dc < best.apex_dist && longer(best.apex_dist, dc)) {  // a clearly better window: it may split
-        best.apex_dist = dc; best.apex_x = xs;
+      const double recorded = recorded_distance(best.apex_dist);
+      if(dc < recorded && longer(recorded, dc)) {  // a clearly better window: it may split
+        best.apex_dist = apex_bound(dc); best.apex_x = crossing_of(xs);
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
           push_vertex_event(c, dc);
@@ -922,7 +1015,7 @@ private:
         // One angle, one split: a window reaching the apex later than the
         // recorded one keeps only the child on its own side of the winner's ray
         // (unless a face source may lie in its cone: see one_split_applies()).
-        if(one_split_applies(w)) { if(xs < best.apex_x) right = false; else left = false; }
+        if(one_split_applies(w)) one_split(xs, best.apex_x, left, right);
       }
     } else if(grazes_apex(w, xs, L)) {
       relax_grazed_apex(w, id, h, cx, cy);
@@ -950,14 +1043,14 @@ private:
   }
 
   // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
-  void process_halfedge(Index h, double key)
+  void process_halfedge(Index h, float key)
   {
     Halfedge_state& hs = m_hstate[h];
-    if(key != hs.pending_key || hs.pending_head == null_index) return;  // stale
+    if(key != hs.pending_key || hs.pending_head() == no_window) return;  // stale
     m_batch.clear();
-    for(Index id = hs.pending_head; id != null_index; id = m_windows[id].next) m_batch.push_back(id);
-    hs.pending_head = null_index;
-    hs.pending_key = infinity;
+    for(Index id = hs.pending_head(); id != no_window; id = m_windows[id].next) m_batch.push_back(id);
+    hs.set_pending_head(no_window);
+    hs.pending_key = std::numeric_limits<float>::infinity();
 
     // vertex filters with the current bounds (what they read about the face
     // ahead and the face behind, once for the batch)
@@ -1000,15 +1093,16 @@ private:
     if(imin < n) {
       touch_halfedge(h);
       Halfedge_state& best = m_hstate[h];
-      if(dmin < best.apex_dist && longer(best.apex_dist, dmin)) {
-        best.apex_dist = dmin; best.apex_x = m_batch_xs[imin];
+      const double recorded = recorded_distance(best.apex_dist);
+      if(dmin < recorded && longer(recorded, dmin)) {
+        best.apex_dist = apex_bound(dmin); best.apex_x = crossing_of(m_batch_xs[imin]);
         winner = imin;
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dmin, m_windows[m_batch[imin]].label, m_batch[imin]) && m_mesh.is_saddle(c))
           push_vertex_event(c, dmin);
       }
     }
-    const double best_x = m_hstate[h].apex_x;
+    const float best_x = m_hstate[h].apex_x;
     for(std::size_t i = 0; i < n; ++i) {
       const Index id = m_batch[i];
       const Window w = m_windows[id];
@@ -1018,7 +1112,7 @@ private:
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
       if(!(left && right) && grazes_apex(w, xs, L)) relax_grazed_apex(w, id, h, cx, cy);
-      if(left && right && i != winner && one_split_applies(w)) { if(xs < best_x) right = false; else left = false; }
+      if(left && right && i != winner && one_split_applies(w)) one_split(xs, best_x, left, right);
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
@@ -1067,15 +1161,19 @@ private:
 
   void index_windows_by_halfedge()
   {
-    // counting sort over the touched halfedges only (slot: Halfedge_state::touched - 1),
-    // so that a small run costs what it touched
-    for(Index id : m_kept) touch_halfedge(m_windows[id].halfedge);
-    const std::size_t nt = m_touched_halfedges.size();
+    // counting sort over the halfedges holding kept windows only (their slots), so that a
+    // small run costs what it kept
+    if(m_halfedge_slot.empty()) m_halfedge_slot.assign(m_hstate.size(), 0);
+    for(Index id : m_kept) {
+      const Index h = m_windows[id].halfedge;
+      if(m_halfedge_slot[h] == 0) { m_slotted_halfedges.push_back(h); m_halfedge_slot[h] = Index(m_slotted_halfedges.size()); }
+    }
+    const std::size_t nt = m_slotted_halfedges.size();
     m_halfedge_window_begin.assign(nt + 1, 0);
-    for(Index id : m_kept) ++m_halfedge_window_begin[m_hstate[m_windows[id].halfedge].touched];
+    for(Index id : m_kept) ++m_halfedge_window_begin[m_halfedge_slot[m_windows[id].halfedge]];
     for(std::size_t t = 0; t < nt; ++t) m_halfedge_window_begin[t + 1] += m_halfedge_window_begin[t];
     m_halfedge_windows.resize(m_kept.size());
-    for(Index id : m_kept) m_halfedge_windows[m_halfedge_window_begin[m_hstate[m_windows[id].halfedge].touched - 1]++] = id;
+    for(Index id : m_kept) m_halfedge_windows[m_halfedge_window_begin[m_halfedge_slot[m_windows[id].halfedge] - 1]++] = id;
     for(std::size_t t = nt; t > 0; --t) m_halfedge_window_begin[t] = m_halfedge_window_begin[t - 1];
     m_halfedge_window_begin[0] = 0;
   }
@@ -1123,7 +1221,7 @@ private:
       const Index h = 3 * f + Index(i);
       double qx, qy;
       face_point_in_frame(f, w, h, qx, qy);
-      const Index t = m_hstate[h].touched;  // slot + 1; 0: no window
+      const Index t = m_halfedge_slot.empty() ? 0 : m_halfedge_slot[h];  // slot + 1; 0: no window
       if(t == 0) continue;
       for(Index k = m_halfedge_window_begin[t - 1]; k < m_halfedge_window_begin[t]; ++k) {
         const Window& win = m_windows[m_halfedge_windows[k]];
@@ -1291,16 +1389,32 @@ private:
   std::vector<double> m_dist;
   std::vector<Index> m_label;
   std::vector<Index> m_touched_vertices;
-  struct Halfedge_state  // one cache line half: everything the propagation keeps per halfedge
+  // Everything the propagation keeps per halfedge, in 16 bytes (with many
+  // sources every halfedge's state is live: it is most of a run's memory).
+  // The floats are bounds, never answers: the apex distance is rounded up,
+  // the pending key down (a lower bound of the batch's keys, what the queue
+  // needs), and a crossing within the rounding of the recorded one decides
+  // nothing (see one_split()); all in units of m_unit (see key_of()).
+  // Distances come from the windows, in double.
+  struct Halfedge_state
   {
-    double apex_dist = infinity;     // best distance seen at the apex of the face ahead ...
-    double apex_x = 0;               // ... and where its ray crossed the edge (one angle, one split)
-    double pending_key = infinity;   // smallest key of the windows waiting on it (EDGE_BATCHED)
-    Index pending_head = null_index; // those windows, linked through Window::next
-    Index touched = 0;               // 0, or 1 + the position in m_touched_halfedges
+    float apex_dist = std::numeric_limits<float>::infinity(); // best distance seen at the apex of the face ahead ...
+    float apex_x = 0;        // ... and where its ray crossed the edge (one angle, one split)
+    float pending_key = std::numeric_limits<float>::infinity(); // smallest key of the windows waiting on it (EDGE_BATCHED)
+    Index pending = no_window; // those windows (linked through Window::next), | touched_bit once touched
+    Index pending_head() const { return pending & ~touched_bit; }
+    void set_pending_head(Index id) { pending = (pending & touched_bit) | id; }
+    bool touched() const { return (pending & touched_bit) != 0; }
   };
+  static constexpr Index touched_bit = Index(1) << 31;
+  static constexpr Index no_window = touched_bit - 1;  // window ids are below it
+  static_assert(sizeof(Halfedge_state) == 16, "the halfedge state should stay 16 bytes");
   std::vector<Halfedge_state> m_hstate;
-  std::vector<Index> m_touched_halfedges;
+  std::vector<Index> m_touched_halfedges;   // unless m_all_touched
+  bool m_all_touched = false;
+  // queries: per halfedge 0, or 1 + its slot in m_halfedge_window_begin (allocated by the
+  // first run that keeps windows)
+  std::vector<Index> m_halfedge_slot, m_slotted_halfedges;
   std::vector<Index> m_batch;
   std::vector<double> m_batch_xs;
   Algorithm m_algorithm = BUCKETED;
@@ -1323,6 +1437,7 @@ private:
   Index m_sort_count[2048];
   std::size_t m_bucket_current = 0;
   double m_bucket_width = 1;
+  double m_unit = 1, m_inv_unit = 1;  // of the float state: a power of two near the mean edge length
   double m_bucket_factor = 1;  // bucket width / mean edge length
   std::size_t m_live = 0;
   Statistics m_stats;
