@@ -66,15 +66,15 @@ class Xin_Wang_propagation
 
   // A queued window, halfedge batch or vertex.  The key is a float rounded
   // down from the distance: a lower bound, which is all the order, the stop
-  // radius and the target test need (12 bytes: with many sources the queue
-  // holds a good part of a run's memory).  Two keys of one vertex within an
+  // radius and the target test need (8 bytes: with many sources the queue
+  // holds a good part of a run's memory; the batch's first window, to
+  // prefetch, is read from the halfedge state).  Two keys of one vertex within an
   // ulp can both look current: the vertex then emits twice, which is wasted
   // work, not a wrong answer.
   struct Event
   {
     float key;
     Index id;  // window id (ICH) or halfedge id (EDGE_BATCHED), or vertex | vertex_bit
-    Index hint = null_index;  // EDGE_BATCHED: a window of the batch, to prefetch
     bool operator>(const Event& o) const { return key > o.key || (key == o.key && id > o.id); }
   };
   static constexpr Index vertex_bit = Index(1) << 31;
@@ -311,7 +311,8 @@ private:
         const Event& nx = m_queue.top();
         if(!(nx.id & vertex_bit)) {
           prefetch(&m_hstate[nx.id]);
-          if(nx.hint != null_index && nx.hint < m_windows.size()) prefetch(&m_windows[nx.hint]);
+          const Index head = m_hstate[nx.id].pending_head();
+          if(head != no_window) prefetch(&m_windows[head]);
         }
       }
       if(e.id & vertex_bit) {
@@ -535,7 +536,6 @@ private:
     if(e.id & vertex_bit) return;
     prefetch(&m_hstate[e.id]);
     m_mesh.prefetch(e.id);
-    if(e.hint < m_windows.size()) prefetch(&m_windows[e.hint]);
   }
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -552,7 +552,7 @@ private:
     if(o != null_index) m_mesh.prefetch(Intrinsic_mesh::prev(o));
     prefetch(&m_dist[m_mesh.apex(h)]);
     const Index head = m_hstate[h].pending_head();  // (the state was fetched 4 events ago)
-    if(head != no_window && head != e.hint) prefetch(&m_windows[head]);
+    if(head != no_window) prefetch(&m_windows[head]);
   }
 
   // Stable LSD radix sort on the id (three 11-bit passes; a pass whose digit
@@ -604,7 +604,7 @@ private:
     if(!m_keep_windows) m_free.push_back(id);
   }
 
-  void push(float key, Index id, Index hint = null_index)
+  void push(float key, Index id)
   {
     if(m_algorithm == BUCKETED) {
       // keys never fall below the bucket being processed (children are farther
@@ -613,10 +613,10 @@ private:
       std::size_t i = b < double(max_buckets) ? (b > 0 ? std::size_t(b) : 0) : max_buckets;
       i = std::max(i, m_bucket_current);
       if(i >= m_buckets.size()) m_buckets.resize(i + 1);
-      m_buckets[i].push_back(Event{key, id, hint});
+      m_buckets[i].push_back(Event{key, id});
       return;
     }
-    m_queue.push(Event{key, id, hint});
+    m_queue.push(Event{key, id});
     m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_queue.size());
   }
 
@@ -977,7 +977,7 @@ private:
     m_windows[id].next = hs.pending_head();
     hs.set_pending_head(id);
     const float lower = key_of(key);
-    if(lower < hs.pending_key) { hs.pending_key = lower; push(lower, h, id); }
+    if(lower < hs.pending_key) { hs.pending_key = lower; push(lower, h); }
   }
 
   void process_vertex(Index v)
