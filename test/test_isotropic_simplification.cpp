@@ -410,4 +410,57 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
 
+// valence_3_flips(): a vertex put at the centroid of a triangle of a flat grid (a star of three
+// triangles with angles 30-30-120, the best a flat star of three can do) gets a fourth edge, and
+// then a position where its star is good; the same star lifted into a tip (a corner of a regular tetrahedron:
+// valence 3 is right there) is left alone
+TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not)
+{
+  Mesh grid;
+  CGAL::make_grid(6, 6, grid, [](std::size_t i, std::size_t j) {
+    return Point(double(i) + 0.5 * double(j), 0.8660254037844386 * double(j), 0.);   // equilateral
+  }, true);
+  ASSERT_TRUE(CGAL::is_triangle_mesh(grid));
+  // an interior face: every vertex of it off the border
+  Mesh::Face_index inner;
+  for(auto f : faces(grid)) {
+    bool interior = true;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, grid), grid)) interior = interior && !CGAL::is_border(v, grid);
+    if(interior) { inner = f; break; }
+  }
+  ASSERT_TRUE(inner.is_valid());
+  const auto h = CGAL::Euler::add_center_vertex(halfedge(inner, grid), grid);
+  const vertex_descriptor c = target(h, grid);
+  Point sum(0, 0, 0);
+  for(auto v : CGAL::vertices_around_target(h, grid)) sum = sum + (grid.point(v) - CGAL::ORIGIN) / 3.;
+  grid.point(c) = sum;
+  ASSERT_EQ(CGAL::halfedges_around_target(c, grid).size(), 3u);
+  Mesh tip = grid;   // (for the second case; a copy keeps the indices)
+  auto worst_around = [](const Mesh& m, vertex_descriptor v) {
+    double w = 1;
+    for(auto g : CGAL::halfedges_around_target(v, m))
+      w = (std::min)(w, SMGD::internal::triangle_quality<K>(m.point(source(g, m)), m.point(v), m.point(target(next(g, m), m))));
+    return w;
+  };
+  const double before = worst_around(grid, c);
+  EXPECT_NEAR(before, 0.464, 0.001);   // 2 sqrt(3) inradius / longest edge of a 30-30-120 triangle
+  auto on_plane = [](const Point& p) { return CGAL::square(CGAL::to_double(p.z())); };
+  EXPECT_EQ(SMGD::internal::valence_3_flips(grid, get(CGAL::vertex_point, grid), K(), on_plane), 1u);
+  EXPECT_EQ(CGAL::halfedges_around_target(c, grid).size(), 4u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(grid));
+  // with four edges the star can be made good, which no position of a star of three allows: at
+  // the mean of its neighbours (the middle of the rhombus) its triangles are 30-60-90 ones
+  Point mean(0, 0, 0);
+  for(auto v : CGAL::vertices_around_target(c, grid)) mean = mean + (grid.point(v) - CGAL::ORIGIN) / 4.;
+  grid.point(c) = mean;
+  EXPECT_GT(worst_around(grid, c), 0.6);
+
+  // the same star lifted into a tip, a corner of a regular tetrahedron over the face (its three
+  // triangles equilateral): not flipped, though its neighbours have valence 7
+  tip.point(c) = Point(sum.x(), sum.y(), std::sqrt(2. / 3.));
+  EXPECT_NEAR(worst_around(tip, c), 1., 1e-9);
+  auto on_tip = [](const Point&) { return 0.; };
+  EXPECT_EQ(SMGD::internal::valence_3_flips(tip, get(CGAL::vertex_point, tip), K(), on_tip), 0u);
+}
+
 } // namespace

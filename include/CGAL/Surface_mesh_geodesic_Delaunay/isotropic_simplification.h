@@ -543,6 +543,15 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)
     relaxation.improve_shapes(tm_out, out_vpm, 3., 0.02, 0.25, 1.1, 30 * degree);
+    // an interior vertex left with valence 3 in a flat part cannot have a good star (Q <= 0.46
+    // there): it gets a fourth edge, and the worst triangles are treated again.  Done last and
+    // only where such a star is left (flipping them before the relaxation instead changed the
+    // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
+    const std::size_t valence_3 = internal::valence_3_flips(tm_out, out_vpm, Gt(), [&relaxation](const typename Gt::Point_3& p) {
+      return relaxation.squared_distance_to_input(p);
+    });
+    result.flips += valence_3;
+    if(valence_3 > 0) relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);

@@ -432,6 +432,65 @@ private:
 };
 
 /*
+ * Interior vertices of valence 3 in a flat part: there their three triangles cannot all be good
+ * (the angles at v sum to about 2 pi, so each triangle has another angle of at most 30 degrees
+ * on average; Q at most 0.46, as in the centroid split of an equilateral triangle) and no
+ * vertex move repairs that (at a sharp tip valence 3 is right: a corner of a tetrahedron).
+ * Such a vertex v, when its worst triangle has a shape under 0.65 (`triangle_shape()`: 0.6 for
+ * the centroid split, the best a flat star of three can do), gets a fourth edge: of the three edges ab opposite v, with corner x
+ * across, the one whose flip to vx gives the best worse new triangle is flipped, if that is
+ * better than v's worst by 0.1, a and b keep a valence of at least 4, the new triangles face
+ * the way the old ones did, vx is not already an edge, and the midpoint of vx is within 5 % of
+ * its length of the input (or no farther than ab's).  That fidelity guard is looser than
+ * `valence_flips()`'s 1 %: the one case seen (bunny00 -> 5,000, seed 4: Q 0.46 left by the 1 %
+ * guard) needed 1.7 % (0.03 % of the diagonal).  Returns the number of flips.
+ */
+template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
+std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
+                            const SquaredDistanceToInput& squared_distance_to_input)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
+  std::size_t flips = 0;
+  std::vector<vertex_descriptor> vs(vertices(out).begin(), vertices(out).end());
+  for(vertex_descriptor v : vs) {
+    if(CGAL::is_border(v, out) || CGAL::halfedges_around_target(v, out).size() != 3) continue;
+    double worst_star = 1;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
+      worst_star = (std::min)(worst_star, shape(get(vpm, source(h, out)), get(vpm, v), get(vpm, target(next(h, out), out))));
+    if(!(worst_star < 0.65)) continue;
+    halfedge_descriptor best_edge = boost::graph_traits<PolygonMesh>::null_halfedge();
+    double best_shape = worst_star + 0.1;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+      const halfedge_descriptor e = next(next(h, out), out);   // b -> a, opposite v in its face
+      if(CGAL::is_border_edge(e, out)) continue;
+      const halfedge_descriptor o = opposite(e, out);
+      const vertex_descriptor a = target(e, out), b = source(e, out), x = target(next(o, out), out);
+      if(x == v || halfedge(v, x, out).second) continue;
+      if(CGAL::halfedges_around_target(a, out).size() <= 4 || CGAL::halfedges_around_target(b, out).size() <= 4) continue;
+      const Point &pa = get(vpm, a), &pb = get(vpm, b), &pv = get(vpm, v), &px = get(vpm, x);
+      // old faces (b, a, v) and (a, b, x), the quad a, v, b, x; new faces (v, b, x) and (x, a, v)
+      const Vector n_old = cross(pa - pb, pv - pb) + cross(pb - pa, px - pa);
+      const Vector n1 = cross(pb - pv, px - pv), n2 = cross(pa - px, pv - px);
+      if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
+      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
+      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pv, px));
+      if(new_gap > (std::max)(old_gap, 0.0025 * CGAL::to_double(CGAL::squared_distance(pv, px)))) continue;
+      const double worst_new = (std::min)(shape(pv, px, pb), shape(px, pv, pa));
+      if(worst_new > best_shape) { best_shape = worst_new; best_edge = e; }
+    }
+    if(best_edge == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
+    CGAL::Euler::flip_edge(best_edge, out);
+    ++flips;
+  }
+  return flips;
+}
+
+/*
  * Edge flips towards valence 6 (4 on the border), as in isotropic remeshing: an interior edge
  * ab with opposite corners c, d is flipped to cd when that lowers the sum of the squared
  * valence excesses of a, b, c, d, when cd is not already an edge (the topology stays), and
