@@ -431,6 +431,31 @@ private:
   double m_fidelity;
 };
 
+// The guards every flip below passes, for an edge ab with the triangles (a, b, c) and
+// (b, a, d) that would become cd: the new triangles (c, d, b) and (d, c, a) face the way the old
+// ones did, ...
+template <class Kernel>
+bool flip_keeps_orientation(const typename Kernel::Point_3& pa, const typename Kernel::Point_3& pb,
+                            const typename Kernel::Point_3& pc, const typename Kernel::Point_3& pd)
+{
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  const typename Kernel::Vector_3 n_old = cross(pb - pa, pc - pa) + cross(pa - pb, pd - pb);
+  const typename Kernel::Vector_3 n1 = cross(pd - pc, pb - pc), n2 = cross(pc - pd, pa - pd);
+  return CGAL::to_double(n1 * n_old) > 0 && CGAL::to_double(n2 * n_old) > 0;
+}
+
+// ... and the new edge's midpoint is no farther from the input than the old one's, or within
+// `slack` times its length of it (else a flip across a crease or a concave fold cuts the shape)
+template <class Kernel, class SquaredDistanceToInput>
+bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kernel::Point_3& pb,
+                         const typename Kernel::Point_3& pc, const typename Kernel::Point_3& pd,
+                         const SquaredDistanceToInput& squared_distance_to_input, double slack)
+{
+  const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
+  const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
+  return !(new_gap > (std::max)(old_gap, slack * slack * CGAL::to_double(CGAL::squared_distance(pc, pd))));
+}
+
 /*
  * Interior vertices of valence 3 in a flat part: there their three triangles cannot all be good
  * (the angles at v sum to about 2 pi, so each triangle has another angle of at most 30 degrees
@@ -452,8 +477,6 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename Kernel::Point_3 Point;
-  typedef typename Kernel::Vector_3 Vector;
-  auto cross = Kernel().construct_cross_product_vector_3_object();
   auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
   std::size_t flips = 0;
   std::vector<vertex_descriptor> vs(vertices(out).begin(), vertices(out).end());
@@ -473,13 +496,9 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
       if(x == v || halfedge(v, x, out).second) continue;
       if(CGAL::halfedges_around_target(a, out).size() <= 4 || CGAL::halfedges_around_target(b, out).size() <= 4) continue;
       const Point &pa = get(vpm, a), &pb = get(vpm, b), &pv = get(vpm, v), &px = get(vpm, x);
-      // old faces (b, a, v) and (a, b, x), the quad a, v, b, x; new faces (v, b, x) and (x, a, v)
-      const Vector n_old = cross(pa - pb, pv - pb) + cross(pb - pa, px - pa);
-      const Vector n1 = cross(pb - pv, px - pv), n2 = cross(pa - px, pv - px);
-      if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
-      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
-      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pv, px));
-      if(new_gap > (std::max)(old_gap, 0.0025 * CGAL::to_double(CGAL::squared_distance(pv, px)))) continue;
+      // the edge b -> a with the triangles (b, a, v) and (a, b, x) becomes vx
+      if(!flip_keeps_orientation<Kernel>(pb, pa, pv, px)) continue;
+      if(!flip_keeps_fidelity<Kernel>(pb, pa, pv, px, squared_distance_to_input, 0.05)) continue;
       const double worst_new = (std::min)(shape(pv, px, pb), shape(px, pv, pa));
       if(worst_new > best_shape) { best_shape = worst_new; best_edge = e; }
     }
@@ -508,8 +527,6 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
   typedef typename Kernel::Point_3 Point;
-  typedef typename Kernel::Vector_3 Vector;
-  auto cross = Kernel().construct_cross_product_vector_3_object();
   auto target_valence = [&](vertex_descriptor v) { return CGAL::is_border(v, out) ? 4 : 6; };
   auto valence = [&](vertex_descriptor v) { return int(CGAL::halfedges_around_target(v, out).size()); };
   auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
@@ -538,17 +555,10 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       const bool valence_gain = after < before;
       const bool shape_gain = after == before && worst_old < 0.5 && worst_new > worst_old + 0.05;
       if(!valence_gain && !shape_gain) continue;
-      // old faces: (a, b, c) and (b, a, d); new faces: (c, d, b)... in the orientation of the old
-      const Vector n_old = cross(pb - pa, pc - pa) + cross(pa - pb, pd - pb);
-      const Vector n1 = cross(pd - pc, pb - pc), n2 = cross(pc - pd, pa - pd);
-      if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
+      if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
       // the relaxation that follows restores most shapes, but not a triangle made much worse
       if(worst_new < worst_old && worst_new < 0.4) continue;
-      // fidelity: the new edge must stay as close to the input as the old one (up to 1 % of its
-      // length), else a flip across a crease or a concave fold cuts the shape
-      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
-      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
-      if(new_gap > (std::max)(old_gap, 1e-4 * CGAL::to_double(CGAL::squared_distance(pc, pd)))) continue;
+      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
       CGAL::Euler::flip_edge(h, out);
       ++this_sweep;
     }
@@ -575,8 +585,6 @@ std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
   typedef typename Kernel::Point_3 Point;
-  typedef typename Kernel::Vector_3 Vector;
-  auto cross = Kernel().construct_cross_product_vector_3_object();
   auto angle = [](const Point& a, const Point& b, const Point& c) { return smallest_angle<Kernel>(a, b, c); };
   std::size_t flips = 0;
   for(std::size_t sweep = 0; sweep < max_sweeps; ++sweep) {
@@ -595,12 +603,8 @@ std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_
       if(!(worst_old < threshold)) continue;
       const double worst_new = (std::min)(angle(pc, pd, pb), angle(pd, pc, pa));
       if(!(worst_new > worst_old + margin)) continue;
-      const Vector n_old = cross(pb - pa, pc - pa) + cross(pa - pb, pd - pb);
-      const Vector n1 = cross(pd - pc, pb - pc), n2 = cross(pc - pd, pa - pd);
-      if(!(CGAL::to_double(n1 * n_old) > 0) || !(CGAL::to_double(n2 * n_old) > 0)) continue;
-      const double old_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pa, pb));
-      const double new_gap = squared_distance_to_input(Kernel().construct_midpoint_3_object()(pc, pd));
-      if(new_gap > (std::max)(old_gap, 1e-4 * CGAL::to_double(CGAL::squared_distance(pc, pd)))) continue;
+      if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
+      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
       CGAL::Euler::flip_edge(h, out);
       ++this_sweep;
     }
