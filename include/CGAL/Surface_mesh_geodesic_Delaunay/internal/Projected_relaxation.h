@@ -15,9 +15,11 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
 
 #include <CGAL/squared_distance_3.h>
 
@@ -342,10 +344,13 @@ public:
       if(at_crease) continue;
       const double mean_edge = frame.mean_edge;
       const Vector &t1 = frame.t1, &t2 = frame.t2;
-      // the objective with v at p and the star's worst target score; false when p is refused
-      auto evaluate = [&](const Point& p, double& objective, double& worst) -> bool {
+      // the objective with v at p and the star's worst target score; false when p is refused,
+      // or cannot be kept: a triangle scores under `reject_below`, or the objective does not
+      // beat `must_beat` (tested in that order, before the costlier fidelity test; bunny00 ->
+      // 2,000: 69 -> 64 ms, the rest is mostly the projections onto the input)
+      auto evaluate = [&](const Point& p, double reject_below, double must_beat, double& objective, double& worst) -> bool {
         if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return false;
-        double quality = 0, spread = 0, gap = std::numeric_limits<double>::infinity();
+        double quality = 0, spread = 0;
         worst = std::numeric_limits<double>::infinity();
         for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
           const Point& a = get(vpm_out, source(h, out));
@@ -353,16 +358,25 @@ public:
           const Vector n0 = cross(Vector(a, old), Vector(a, b)), n1 = cross(Vector(a, p), Vector(a, b));
           if(!(CGAL::to_double(n0 * n1) > 0)) return false;
           quality += triangle_quality<Kernel>(a, p, b);
-          worst = (std::min)(worst, target_score<Kernel>(a, p, b));
+          const double score = target_score<Kernel>(a, p, b);
+          if(score < reject_below) return false;
+          worst = (std::min)(worst, score);
           spread += CGAL::square(std::sqrt(CGAL::to_double(CGAL::squared_distance(a, p))) / mean_length - 1);
-          gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
         }
-        if(gap > CGAL::square(fidelity * mean_edge)) return false;
         objective = quality - length_weight * spread;
-        return true;
+        if(!(objective > must_beat)) return false;
+        // the old position within `fidelity` mean edges of the new star
+        const double allowed_gap = CGAL::square(fidelity * mean_edge);
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+          const Point& a = get(vpm_out, source(h, out));
+          const Point& b = get(vpm_out, target(next(h, out), out));
+          if(CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))) <= allowed_gap) return true;
+        }
+        return false;
       };
+      const double no_bound = -std::numeric_limits<double>::infinity();
       double start = 0, start_worst = 0;
-      if(!evaluate(old, start, start_worst)) continue;
+      if(!evaluate(old, no_bound, no_bound, start, start_worst)) continue;
       const double worst_allowed = (std::min)(start_worst, floor);
       Point best = old;
       double best_objective = start;
@@ -374,7 +388,7 @@ public:
           const double theta = k * pi / 2;
           const Point p = m_tree.closest_point(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2));
           double objective, worst;
-          if(evaluate(p, objective, worst) && worst >= worst_allowed && objective > trial_objective) {
+          if(evaluate(p, worst_allowed, trial_objective, objective, worst)) {
             trial_objective = objective;
             trial_best = p;
           }
@@ -527,8 +541,17 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::edge_descriptor edge_descriptor;
   typedef typename Kernel::Point_3 Point;
-  auto target_valence = [&](vertex_descriptor v) { return CGAL::is_border(v, out) ? 4 : 6; };
-  auto valence = [&](vertex_descriptor v) { return int(CGAL::halfedges_around_target(v, out).size()); };
+  // valences and border flags kept up to date through the flips, not found by circulating
+  // around four vertices for every edge of every sweep (bunny00 -> 2,000, the three rounds:
+  // 43 -> 37 ms; what is left is mostly the distance queries to the input)
+  auto valence_of = get(CGAL::dynamic_vertex_property_t<int>(), out);
+  auto target_of = get(CGAL::dynamic_vertex_property_t<int>(), out);
+  for(vertex_descriptor v : vertices(out)) {
+    put(valence_of, v, int(CGAL::halfedges_around_target(v, out).size()));
+    put(target_of, v, CGAL::is_border(v, out) ? 4 : 6);   // a flip of an interior edge keeps it
+  }
+  auto target_valence = [&](vertex_descriptor v) { return get(target_of, v); };
+  auto valence = [&](vertex_descriptor v) { return get(valence_of, v); };
   auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
   std::size_t flips = 0;
   for(std::size_t sweep = 0; sweep < max_sweeps; ++sweep) {
@@ -540,7 +563,7 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       const halfedge_descriptor o = opposite(h, out);
       const vertex_descriptor a = source(h, out), b = target(h, out);
       const vertex_descriptor c = target(next(h, out), out), d = target(next(o, out), out);
-      if(c == d || halfedge(c, d, out).second) continue;
+      if(c == d) continue;
       const int va = valence(a), vb = valence(b), vc = valence(c), vd = valence(d);
       if(va <= 3 || vb <= 3) continue;
       auto sq = [](int x) { return x * x; };
@@ -555,11 +578,14 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       const bool valence_gain = after < before;
       const bool shape_gain = after == before && worst_old < 0.5 && worst_new > worst_old + 0.05;
       if(!valence_gain && !shape_gain) continue;
+      if(halfedge(c, d, out).second) continue;   // cd already an edge: the flip would break the topology
       if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
       // the relaxation that follows restores most shapes, but not a triangle made much worse
       if(worst_new < worst_old && worst_new < 0.4) continue;
       if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
       CGAL::Euler::flip_edge(h, out);
+      put(valence_of, a, va - 1); put(valence_of, b, vb - 1);
+      put(valence_of, c, vc + 1); put(valence_of, d, vd + 1);
       ++this_sweep;
     }
     flips += this_sweep;
