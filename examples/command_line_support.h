@@ -124,12 +124,15 @@ inline void check_off_header(const std::string& path)
   in.read(&head[0], std::streamsize(head.size()));
   head.resize(std::size_t(in.gcount()));
   std::size_t pos = 0;
-  auto next_token = [&]() {  // white-space separated, '#' comments to the end of the line
+  auto skip_blanks_and_comments = [&]() {  // '#' comments run to the end of the line
     for(;;) {
       while(pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
       if(pos < head.size() && head[pos] == '#') { while(pos < head.size() && head[pos] != '\n') ++pos; continue; }
       break;
     }
+  };
+  auto next_token = [&]() {  // white-space separated
+    skip_blanks_and_comments();
     const std::size_t start = pos;
     while(pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos])) && head[pos] != '#') ++pos;
     return head.substr(start, pos - start);
@@ -138,11 +141,7 @@ inline void check_off_header(const std::string& path)
   // letters and digits after it; the character that ends it is consumed, so "OFF:" is "OFF"
   // (found by the fuzz target: an "OFF:" file with a vertex index -1 reached CGAL's cast)
   const std::string magic = [&]() {
-    for(;;) {
-      while(pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
-      if(pos < head.size() && head[pos] == '#') { while(pos < head.size() && head[pos] != '\n') ++pos; continue; }
-      break;
-    }
+    skip_blanks_and_comments();
     if(pos >= head.size()) return std::string();
     const std::size_t start = pos++;
     while(pos < head.size() && std::isalnum(static_cast<unsigned char>(head[pos]))) ++pos;

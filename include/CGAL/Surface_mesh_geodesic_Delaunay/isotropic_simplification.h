@@ -523,10 +523,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
                                      get_const_property_map(CGAL::vertex_point, tm_in));
     internal::Projected_relaxation<TriangleMesh, Vpm, Gt> relaxation(tm_in, vpm);
+    auto squared_distance_to_input = [&relaxation](const typename Gt::Point_3& p) {
+      return relaxation.squared_distance_to_input(p);
+    };
     for(std::size_t k = 0; k < relaxation_steps; ++k) {
-      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt(), [&relaxation](const typename Gt::Point_3& p) {
-        return relaxation.squared_distance_to_input(p);
-      });
+      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input);
       relaxation.step(tm_out, out_vpm);
     }
     // then the worst triangles alone (measured on bunny00, armadillo, refined_elephant -> 2,000
@@ -535,9 +536,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // of an edge under 35 degrees, then the vertices of the triangles short of Q 0.6 or 30
     // degrees (with a 10 % margin) moved on the input to where their star is best
     const double degree = std::acos(-1.) / 180;
-    result.flips += internal::angle_flips(tm_out, out_vpm, 10, Gt(), [&relaxation](const typename Gt::Point_3& p) {
-      return relaxation.squared_distance_to_input(p);
-    }, 35 * degree, 0.5 * degree);
+    result.flips += internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree);
     relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
@@ -547,9 +546,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // there): it gets a fourth edge, and the worst triangles are treated again.  Done last and
     // only where such a star is left (flipping them before the relaxation instead changed the
     // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
-    const std::size_t valence_3 = internal::valence_3_flips(tm_out, out_vpm, Gt(), [&relaxation](const typename Gt::Point_3& p) {
-      return relaxation.squared_distance_to_input(p);
-    });
+    const std::size_t valence_3 = internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input);
     result.flips += valence_3;
     if(valence_3 > 0) relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
   }

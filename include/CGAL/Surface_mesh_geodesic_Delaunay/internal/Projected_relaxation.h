@@ -476,9 +476,9 @@ bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kern
  * on average; Q at most 0.46, as in the centroid split of an equilateral triangle) and no
  * vertex move repairs that (at a sharp tip valence 3 is right: a corner of a tetrahedron).
  * Such a vertex v, when its worst triangle has a shape under 0.65 (`triangle_shape()`: 0.6 for
- * the centroid split, the best a flat star of three can do), gets a fourth edge: of the three edges ab opposite v, with corner x
- * across, the one whose flip to vx gives the best worse new triangle is flipped, if that is
- * better than v's worst by 0.1, a and b keep a valence of at least 4, the new triangles face
+ * the centroid split, the best a flat star of three can do), gets a fourth edge: of the three
+ * edges ab opposite v, with corner x across, the one whose flip to vx gives the best worse new
+ * triangle is flipped, if that is better than v's worst by 0.1, a and b keep a valence of at least 4, the new triangles face
  * the way the old ones did, vx is not already an edge, and the midpoint of vx is within 5 % of
  * its length of the input (or no farther than ab's).  That fidelity guard is looser than
  * `valence_flips()`'s 1 %: the one case seen (bunny00 -> 5,000, seed 4: Q 0.46 left by the 1 %
@@ -510,11 +510,13 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
       if(x == v || halfedge(v, x, out).second) continue;
       if(CGAL::halfedges_around_target(a, out).size() <= 4 || CGAL::halfedges_around_target(b, out).size() <= 4) continue;
       const Point &pa = get(vpm, a), &pb = get(vpm, b), &pv = get(vpm, v), &px = get(vpm, x);
+      const double worst_new = (std::min)(shape(pv, px, pb), shape(px, pv, pa));
+      if(!(worst_new > best_shape)) continue;   // before the guards: the fidelity one queries the input
       // the edge b -> a with the triangles (b, a, v) and (a, b, x) becomes vx
       if(!flip_keeps_orientation<Kernel>(pb, pa, pv, px)) continue;
       if(!flip_keeps_fidelity<Kernel>(pb, pa, pv, px, squared_distance_to_input, 0.05)) continue;
-      const double worst_new = (std::min)(shape(pv, px, pb), shape(px, pv, pa));
-      if(worst_new > best_shape) { best_shape = worst_new; best_edge = e; }
+      best_shape = worst_new;
+      best_edge = e;
     }
     if(best_edge == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
     CGAL::Euler::flip_edge(best_edge, out);
