@@ -572,6 +572,52 @@ TEST(Exact_geodesics, stop_radius_and_targets)
   }
 }
 
+// A target run drops the windows and vertex events beyond the targets' distance bound once every
+// target is reached, and then reports only what is nearer than the smallest key it dropped.  The
+// shape the evolution asks for: one source, the vertices a few rings away as targets (several
+// directions, unequal distances), on a mesh with borders and one with holes through it.
+TEST(Exact_geodesics, target_runs_report_only_final_distances)
+{
+  for(const char* name : {"mech-holes-shark", "knot1"}) {
+    const Mesh& m = cached_mesh(name);
+    const std::vector<vertex_descriptor> src = random_vertices(m, 12, 61);
+    for(std::size_t k = 0; k < src.size(); ++k) {
+      Geodesics one(m);
+      one.add_source(src[k]);
+      one.propagate();
+      // targets: some vertices 2 to 6 rings away (breadth-first rings)
+      std::vector<int> ring(num_vertices(m), -1);
+      std::vector<vertex_descriptor> layer{src[k]}, targets;
+      ring[src[k]] = 0;
+      for(int r = 1; r <= 6 && !layer.empty(); ++r) {
+        std::vector<vertex_descriptor> next;
+        for(vertex_descriptor v : layer)
+          for(auto h : CGAL::halfedges_around_target(v, m)) {
+            const vertex_descriptor w = source(h, m);
+            if(ring[w] < 0) { ring[w] = r; next.push_back(w); }
+          }
+        for(std::size_t i = 0; i < next.size(); i += 3 + std::size_t(r + k) % 4)
+          if(r >= 2) targets.push_back(next[i]);
+        layer.swap(next);
+      }
+      ASSERT_FALSE(targets.empty());
+      Geodesics t(m);
+      t.add_source(src[k]);
+      t.set_target_vertices(targets);
+      for(vertex_descriptor v : targets) EXPECT_EQ(t.distance(v), one.distance(v)) << name << " source " << k;
+      std::size_t reported = 0;
+      for(vertex_descriptor v : vertices(m)) {
+        const double dv = t.distance(v);
+        if(dv != inf) ++reported;
+        EXPECT_TRUE(dv == inf || dv == one.distance(v)) << name << ": a reported distance must be final";
+      }
+      // the run stopped near the targets: far less than the whole mesh is reported
+      EXPECT_LT(reported * 4, num_vertices(m)) << name;
+      EXPECT_LT(t.statistics().windows_created * 4, one.statistics().windows_created) << name;
+    }
+  }
+}
+
 TEST(Exact_geodesics, polyhedron_gives_the_same_result)
 {
   typedef CGAL::Polyhedron_3<K> Polyhedron;

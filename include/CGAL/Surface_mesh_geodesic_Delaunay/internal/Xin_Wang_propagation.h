@@ -297,7 +297,7 @@ private:
   void run_queue()
   {
     double stop_key = infinity;
-    Target_tracker targets(m_targets);
+    Target_tracker targets(m_targets, m_cut);
     if(m_algorithm == BUCKETED) run_buckets(targets, stop_key);
     while(!m_queue.empty()) {
       const Event e = m_queue.top();
@@ -325,8 +325,9 @@ private:
       }
     }
     // what was not settled is not reported (the queue may run dry before any
-    // key exceeds the radius: windows beyond it are never queued)
-    stop_key = std::min(stop_key, m_max_distance);
+    // key exceeds the radius: windows beyond it are never queued; nor those
+    // beyond the targets' bound, nearer than which every distance is final)
+    stop_key = std::min(stop_key, std::min(m_max_distance, m_dropped_min));
     if(stop_key < infinity) {
       for(Index v : m_touched_vertices)
         if(!(m_dist[v] <= stop_key)) { m_dist[v] = infinity; m_label[v] = null_index; }
@@ -436,24 +437,25 @@ private:
   struct Target_tracker
   {
     const std::vector<Index>& targets;
+    double& cut;                   // the engine's m_cut: cached_max, once finite
     double cached_max = infinity;  // an upper bound of the targets' largest distance
     std::size_t checked_at = 0;    // number of reached vertices at the last scan
     bool scanned = false;
-    explicit Target_tracker(const std::vector<Index>& t) : targets(t) {}
+    Target_tracker(const std::vector<Index>& t, double& c) : targets(t), cut(c) {}
     bool empty() const { return targets.empty(); }
     // All targets are final once the smallest unprocessed key reaches their
-    // distances.  Distances only decrease, so the scan is repeated only when
-    // the key passes the last bound, or, while a target is unreached, once as
-    // many new vertices as there are targets were reached (amortised O(1)).
+    // distances.  Distances only decrease, so a bound once found stays a bound:
+    // a key at or above it needs no scan, and the scan is repeated only once
+    // as many new vertices as there are targets were reached (amortised O(1)).
     bool all_final(double key, const std::vector<double>& dist, std::size_t reached)
     {
-      if(scanned && !(key >= cached_max) &&
-         (cached_max < infinity || reached < checked_at + targets.size()))
-        return false;
+      if(scanned && key >= cached_max) return true;
+      if(scanned && reached < checked_at + targets.size()) return false;
       scanned = true;
       checked_at = reached;
       cached_max = 0;
       for(Index t : targets) cached_max = std::max(cached_max, dist[t]);
+      if(cached_max < infinity) cut = cached_max;
       return key >= cached_max;
     }
   };
@@ -487,6 +489,7 @@ private:
     m_bucket_current = 0;
     m_bucket_width = std::max(m_bucket_factor * m_mesh.mean_edge_length(), 1e-300);
     m_live = 0;
+    m_cut = m_dropped_min = infinity;
   }
 
   // BUCKETED main loop: bucket i holds the events with keys in
@@ -515,7 +518,15 @@ private:
         if(i + 8 < n) prefetch_batch_early(m_bucket_work[i + 8]);
         if(i + 4 < n) prefetch_batch_late(m_bucket_work[i + 4]);
         const Event& e = m_bucket_work[i];
-        if(distance_of_key(e.key) > m_max_distance) continue;  // left pending; released at the end
+        const double lower_e = distance_of_key(e.key);
+        if(lower_e > m_max_distance) continue;  // left pending; released at the end
+        // Beyond the targets' bound an event cannot improve a target: left
+        // pending, and nothing at or beyond its key is reported.  (Scanning
+        // per event is amortised O(1): see Target_tracker.)
+        if(!targets.empty() && targets.all_final(lower_e, m_dist, m_touched_vertices.size())) {
+          m_dropped_min = std::min(m_dropped_min, lower_e);
+          continue;
+        }
         if(e.id & vertex_bit) {
           const Index v = e.id & ~vertex_bit;
           if(e.key == key_of(m_dist[v])) process_vertex(v);
@@ -623,6 +634,7 @@ private:
   void push_vertex_event(Index v, double d)
   {
     if(d > m_max_distance) return;
+    if(d >= m_cut) { m_dropped_min = std::min(m_dropped_min, d); return; }
     push(key_of(d), v | vertex_bit);
   }
 
@@ -971,6 +983,7 @@ private:
     if(m_offer_filter == 2 && !prune_by_vertices(w)) return;
     const double key = window_key(w);
     if(key > m_max_distance) return;
+    if(key >= m_cut) { m_dropped_min = std::min(m_dropped_min, key); return; }  // see run_queue()
     const Index id = allocate(w);
     touch_halfedge(h);
     Halfedge_state& hs = m_hstate[h];
@@ -1377,6 +1390,9 @@ private:
   std::vector<Index> m_source_faces;       // faces whose entry is set
   std::vector<Index> m_targets;
   double m_max_distance = infinity;
+  // target runs: the targets' distance bound once all are reached (windows and
+  // vertex events at or beyond it are dropped), and the smallest key dropped
+  double m_cut = infinity, m_dropped_min = infinity;
   double m_stop_key = infinity;
   bool m_keep_windows = false;
   bool m_dirty = true;
