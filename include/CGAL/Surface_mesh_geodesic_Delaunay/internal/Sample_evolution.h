@@ -174,10 +174,10 @@ public:
   // labelling, which gives the new Delaunay pairs) runs on the first thread: they are planned
   // with the old pairs `old_pairs` and the new positions, so they miss only where a sample's
   // neighbours change; `evaluate()` then runs what is still missing.  A run's distances hardly
-  // depend on where it stops (the same buckets in the same order, cut later or earlier; a
-  // vertex final at the earlier cut can only change by the rounding that the bucket clamp
-  // absorbs), so the scores and the output stay the same (bunny00 -> 2,000: byte-identical);
-  // the job list does not depend on the number of threads, so neither does the output.
+  // depend on its targets (exact either way; where the run stops changes which windows prune
+  // which, hence at most the rounding of a tie), so the scores and the output stay the same
+  // (bunny00 -> 2,000: byte-identical with and without prefetching); the job list does not
+  // depend on the number of threads, so neither does the output.
   // Returns the wall time spent after `concurrent()` returned.
   template <class Concurrent>
   double prefetch(const std::vector<Index>& samples,
