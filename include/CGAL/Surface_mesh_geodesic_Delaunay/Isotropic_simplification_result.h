@@ -79,6 +79,8 @@ struct Isotropic_simplification_result
   /// seconds spent choosing the initial samples
   double seconds_sampling = 0;
   /// seconds spent on the triangulation of the initial samples and its candidates' distances
+  /// (with two threads or more, the output optimisation's search trees on the input are built
+  /// meanwhile, beside the first labelling)
   double seconds_initial_triangulation = 0;
   /// seconds of each iteration: the moves, the new labelling and Delaunay structure, and the
   /// candidates' distances for the next moves
@@ -93,7 +95,8 @@ struct Isotropic_simplification_result
   double seconds_repair = 0;
   /// seconds spent writing the output mesh
   double seconds_extraction = 0;
-  /// seconds spent optimising the output (flips and relaxation, `number_of_relaxation_steps`)
+  /// seconds spent optimising the output (flips and relaxation, `number_of_relaxation_steps`;
+  /// with one thread, also building the search trees on the input)
   double seconds_relaxation = 0;
   /// seconds from the call to the return
   double seconds_total = 0;

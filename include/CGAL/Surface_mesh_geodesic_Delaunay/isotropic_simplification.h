@@ -33,10 +33,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -447,8 +450,21 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     return step;
   };
 
+  // The output optimisation's search trees on the input (about 20 ms on bunny00) are built on a
+  // second thread while the first labelling, which runs on one, is computed.
+  typedef internal::Projected_relaxation<TriangleMesh, Vpm, Gt> Relaxation;
+  std::unique_ptr<Relaxation> relaxation;
+  auto build_relaxation = [&]() { relaxation.reset(new Relaxation(tm_in, vpm)); };
   const auto t_initial = std::chrono::steady_clock::now();
-  relabel();
+  if(relaxation_steps > 0 && threads > 1) {
+    std::exception_ptr failure;
+    std::thread builder([&]() { try { build_relaxation(); } catch(...) { failure = std::current_exception(); } });
+    try { relabel(); } catch(...) { builder.join(); throw; }
+    builder.join();
+    if(failure) std::rethrow_exception(failure);
+  } else {
+    relabel();
+  }
   internal::Sample_evolution::Step step = evaluate();
   result.seconds_initial_triangulation = internal::seconds_since(t_initial);
   bool go_on = internal::call_visitor(visitor, result);
@@ -520,15 +536,14 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
     Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
                                        get_property_map(CGAL::vertex_point, tm_out));
-    const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
-                                     get_const_property_map(CGAL::vertex_point, tm_in));
-    internal::Projected_relaxation<TriangleMesh, Vpm, Gt> relaxation(tm_in, vpm);
-    auto squared_distance_to_input = [&relaxation](const typename Gt::Point_3& p) {
-      return relaxation.squared_distance_to_input(p);
+    if(!relaxation) build_relaxation();
+    const Relaxation& r = *relaxation;
+    auto squared_distance_to_input = [&r](const typename Gt::Point_3& p) {
+      return r.squared_distance_to_input(p);
     };
     for(std::size_t k = 0; k < relaxation_steps; ++k) {
       result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input);
-      relaxation.step(tm_out, out_vpm);
+      r.step(tm_out, out_vpm);
     }
     // then the worst triangles alone (measured on bunny00, armadillo, refined_elephant -> 2,000
     // and bunny00 -> 5,000: smallest angle 17-26 degrees before, 31-34 after, the Hausdorff
@@ -537,18 +552,18 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // degrees (with a 10 % margin) moved on the input to where their star is best
     const double degree = std::acos(-1.) / 180;
     result.flips += internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree);
-    relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
+    r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)
-    relaxation.improve_shapes(tm_out, out_vpm, 3., 0.02, 0.25, 1.1, 30 * degree);
+    r.improve_shapes(tm_out, out_vpm, 3., 0.02, 0.25, 1.1, 30 * degree);
     // an interior vertex left with valence 3 in a flat part cannot have a good star (Q <= 0.46
     // there): it gets a fourth edge, and the worst triangles are treated again.  Done last and
     // only where such a star is left (flipping them before the relaxation instead changed the
     // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
     const std::size_t valence_3 = internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input);
     result.flips += valence_3;
-    if(valence_3 > 0) relaxation.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
+    if(valence_3 > 0) r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);
