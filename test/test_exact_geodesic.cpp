@@ -545,6 +545,17 @@ TEST(Exact_geodesics, stop_radius_and_targets)
   bounded.propagate();
   // the run costs only what the radius covers
   EXPECT_LT(bounded.statistics().windows_created, full_windows / 2);
+  // point queries beyond the radius are unreached, those within it final (face centroids)
+  std::size_t within = 0;
+  for(auto f : faces(m)) {
+    const Face_location c(f, {{1. / 3, 1. / 3, 1. / 3}});
+    const double dp = bounded.distance_and_nearest_source(c).first;
+    const double full_dp = full.distance_and_nearest_source(c).first;
+    if(dp == inf) { EXPECT_GT(full_dp, radius * (1 - 1e-12)); continue; }
+    ++within;
+    EXPECT_NEAR(dp, full_dp, 1e-12 * full_dp);
+  }
+  EXPECT_GT(within, 0u);
 
   // targets: exact where asked, and the run stops early
   const std::vector<vertex_descriptor> targets = random_vertices(m, 3, 53);
@@ -614,6 +625,17 @@ TEST(Exact_geodesics, target_runs_report_only_final_distances)
       // the run stopped near the targets: far less than the whole mesh is reported
       EXPECT_LT(reported * 4, num_vertices(m)) << name;
       EXPECT_LT(t.statistics().windows_created * 4, one.statistics().windows_created) << name;
+      // and so do point queries (they keep the windows: a run of its own), at face centroids
+      std::size_t finite_points = 0;
+      for(auto f : faces(m)) {
+        const Face_location c(f, {{1. / 3, 1. / 3, 1. / 3}});
+        const double dp = t.distance_and_nearest_source(c).first;
+        if(dp == inf) continue;
+        ++finite_points;
+        const double full = one.distance_and_nearest_source(c).first;
+        EXPECT_NEAR(dp, full, 1e-12 * full) << name << ": a reported point distance must be final";
+      }
+      EXPECT_GT(finite_points, 0u) << name;
     }
   }
 }

@@ -365,10 +365,13 @@ public:
   bool windows_kept() const { return m_keep_windows && !m_dirty; }
 
   /// distance and nearest source of the point with barycentric weights `w` in
-  /// face `f`; needs kept windows
+  /// face `f`; needs kept windows.  After a bounded run (radius, targets) a point
+  /// farther than where the run stopped is unreached, as a vertex would be: the
+  /// windows there are not all propagated, their minimum is only a bound.
   std::pair<double, Index> point_distance(Index f, const double w[3]) const
   {
     Best b = best_at_face_point(f, w);
+    if(!(b.dist <= m_stop_key)) return std::make_pair(infinity, null_index);
     return std::make_pair(b.dist, b.label);
   }
 
@@ -383,7 +386,7 @@ public:
   {
     const Best b = best_at_face_point_if(f, w, [label](Index l) { return l == label; });
     Face_pseudo_source r;
-    if(b.via == Best::NONE) return r;
+    if(b.via == Best::NONE || !(b.dist <= m_stop_key)) return r;   // (see point_distance())
     r.label = b.label;
     if(b.via == Best::VERTEX) {
       for(int i = 0; i < 3; ++i)
@@ -415,7 +418,7 @@ public:
     Best b = best_at_face_point(f, w);
     Surface_point q{Surface_point::FACE, f, w[0], w[1], w[2]};
     path.push_back(q);
-    if(b.dist == infinity) return {};
+    if(b.dist == infinity || !(b.dist <= m_stop_key)) return {};   // unreached (see point_distance())
     double px, py;
     face_point_in_frame(f, w, 3 * f, px, py);
     follow(b, 3 * f, px, py, path);
