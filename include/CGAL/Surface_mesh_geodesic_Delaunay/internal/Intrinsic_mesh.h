@@ -81,6 +81,12 @@ public:
     m_he.assign(3 * number_of_faces, Halfedge_record());
     m_length_set.assign(3 * number_of_faces, 0);
   }
+  /// Scratch memory for a builder, between `start_build()` and `finish_build()` (which
+  /// overwrites it): the storage of the vertex stars.  A large temporary freed before the
+  /// propagation allocates would raise glibc's dynamic mmap threshold, and the propagation's
+  /// blocks would then come from the heap and stay resident (measured with a separate
+  /// temporary: +0.7 MB and +15 ms for 2,000 sources on bunny00).
+  std::vector<Index>& build_scratch() { return m_out; }
   void set_source(Index h, Index v) { m_he[h].source = v; }
   void set_opposite(Index h, Index o) { m_he[h].opposite = o; }
   void set_length(Index h, double l) { m_he[h].length = l; m_length_set[h] = 1; }

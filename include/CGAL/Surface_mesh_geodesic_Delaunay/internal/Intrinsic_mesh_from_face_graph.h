@@ -12,6 +12,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -35,11 +36,13 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
-  // Filled in place: no temporary arrays, each interior edge's length computed
-  // once (on the halfedge that meets it first).
-  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
+  // Filled in place, each edge's length computed once.
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm), nh = num_halfedges(tm);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm);
   out.start_build(nv, nf);
-  // first pass: the corners
+  // first pass: the corners, and where each halfedge of `tm` went
+  std::vector<Index>& position = out.build_scratch();
+  position.assign(nh, null_index);
   for(auto f : faces(tm)) {
     const std::size_t fi = get(fim, f);
     if(fi >= nf) throw std::invalid_argument("face index map is not in [0, num_faces)");
@@ -48,41 +51,24 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
     for(int i = 0; i < 3; ++i) {
       const std::size_t vi = get(vim, source(h, tm));
       if(vi >= nv) throw std::invalid_argument("vertex index map is not in [0, num_vertices)");
+      const std::size_t hi = get(him, h);
+      if(hi >= nh) throw std::logic_error("inconsistent halfedge structure");
       out.set_source(Index(3 * fi + i), Index(vi));
+      position[hi] = Index(3 * fi + i);
       h = next(h, tm);
     }
     if(h != h0) throw std::invalid_argument("the mesh has a face that is not a triangle");
   }
-  // second pass: opposite halfedges, located through the opposite face's
-  // corners (the corner where the opposite halfedge starts, if it is the only
-  // one with that vertex; otherwise by walking the face), and lengths
-  for(auto f : faces(tm)) {
-    const std::size_t fi = get(fim, f);
-    halfedge_descriptor h = halfedge(f, tm);
-    for(int i = 0; i < 3; ++i, h = next(h, tm)) {
-      const Index hi = Index(3 * fi + i);
-      if(out.has_length(hi)) continue;  // set from the halfedge across
-      const halfedge_descriptor o = opposite(h, tm);
-      const double l = double(edge_length(h));
-      out.set_length(hi, l);
-      if(is_border(o, tm)) continue;
-      const std::size_t gi = get(fim, face(o, tm));
-      if(gi >= nf) throw std::invalid_argument("face index map is not in [0, num_faces)");
-      const Index w = out.source(Intrinsic_mesh::halfedge(Index(fi), (i + 1) % 3));  // source(o)
-      int j = -1, matches = 0;
-      for(int k = 0; k < 3; ++k)
-        if(out.source(Intrinsic_mesh::halfedge(Index(gi), k)) == w) { j = k; ++matches; }
-      if(matches != 1) {
-        halfedge_descriptor k = halfedge(face(o, tm), tm);
-        j = 0;
-        while(k != o && j < 3) { k = next(k, tm); ++j; }
-        if(j == 3) throw std::logic_error("inconsistent halfedge structure");
-      }
-      const Index oi = Index(3 * gi + j);
-      out.set_opposite(hi, oi);
-      out.set_opposite(oi, hi);
-      out.set_length(oi, l);
-    }
+  // second pass, by edges: lengths and opposite halfedges (the two halfedges of an edge are
+  // usually adjacent in `tm`'s order: writing both sides beats looking up the face across)
+  for(auto e : edges(tm)) {
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const Index hi = is_border(h, tm) ? null_index : position[get(him, h)];
+    const Index oi = is_border(o, tm) ? null_index : position[get(him, o)];
+    if(hi == null_index && oi == null_index) continue;  // an edge without faces
+    const double l = double(edge_length(h));
+    if(hi != null_index) { out.set_length(hi, l); out.set_opposite(hi, oi); }
+    if(oi != null_index) { out.set_length(oi, l); out.set_opposite(oi, hi); }
   }
   out.finish_build(true);
 }
