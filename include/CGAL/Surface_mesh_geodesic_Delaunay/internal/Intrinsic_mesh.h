@@ -90,7 +90,6 @@ public:
   void set_source(Index h, Index v) { m_he[h].source = v; }
   void set_opposite(Index h, Index o) { m_he[h].opposite = o; }
   void set_length(Index h, double l) { m_he[h].length = l; m_length_set[h] = 1; }
-  bool has_length(Index h) const { return m_length_set[h] != 0; }
 
   /// `checked_topology`: the caller guarantees vertex indices in range,
   /// opposite halfedges that are each other's, and both halfedges of each
