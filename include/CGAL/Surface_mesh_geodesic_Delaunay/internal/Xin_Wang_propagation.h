@@ -44,7 +44,12 @@ struct Surface_point
                               // FACE: barycentric weights (a,b,c) of the face's corners 0,1,2
 };
 
-class Xin_Wang_propagation
+// Aligned to cache lines: threads run one engine each (Sample_evolution), and the counters an
+// engine writes for every window must not share a line with the fields another engine reads
+// for every window.  Without it, whether two heap-allocated engines shared a line depended on
+// earlier allocations: the evolution's candidate runs on bunny00 -> 2,000 took 0.59 s or
+// 0.95 s depending on the length of the input file's path.
+class alignas(64) Xin_Wang_propagation
 {
   static constexpr double infinity = std::numeric_limits<double>::infinity();
   // relative slack used when comparing path lengths: windows within it of a
