@@ -169,11 +169,7 @@ public:
     auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     auto fim = CGAL::get_initialized_face_index_map(tm, np);
 
-    if(!CGAL::is_triangle_mesh(tm))
-      throw std::invalid_argument("exact geodesics: the input is not a triangle mesh "
-                                  "(triangulate it first, e.g. with "
-                                  "CGAL::Polygon_mesh_processing::triangulate_faces())");
-
+    // (that every face is a triangle is checked while building: std::invalid_argument)
     m_vertices.resize(num_vertices(tm));
     for(vertex_descriptor v : vertices(tm)) {
       const std::size_t i = get(vim, v);

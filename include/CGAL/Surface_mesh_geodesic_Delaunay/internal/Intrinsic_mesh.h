@@ -58,7 +58,7 @@ public:
     const std::size_t nf = corners.size();
     if(opposite.size() != 3 * nf || length.size() != 3 * nf)
       throw std::invalid_argument("Intrinsic_mesh::build: inconsistent array sizes");
-    start_build(number_of_vertices, nf);
+    start_build(number_of_vertices, nf, false);
     for(std::size_t f = 0; f < nf; ++f)
       for(int i = 0; i < 3; ++i) {
         const Index h = Index(3 * f + i);
@@ -73,13 +73,22 @@ public:
   /// opposite and length of every halfedge (lengths of interior edges: on
   /// either halfedge), then `finish_build()`, which checks them and computes
   /// the frames, flags and vertex stars.
-  void start_build(std::size_t number_of_vertices, std::size_t number_of_faces)
+  ///
+  /// `checked_topology`: the caller guarantees vertex indices in range, opposite
+  /// halfedges that are each other's, the same length given to both halfedges of
+  /// each interior edge and every halfedge given a source and a length exactly once
+  /// (the face graph reader does); those checks (random accesses) are skipped, and
+  /// a halfedge left without a source is still reported.
+  void start_build(std::size_t number_of_vertices, std::size_t number_of_faces, bool checked_topology)
   {
     if(3 * number_of_faces >= std::size_t(null_index) || number_of_vertices >= std::size_t(null_index))
       throw std::length_error("Intrinsic_mesh::build: mesh too large for 32-bit indices");
     m_nv = number_of_vertices;
+    m_checked_topology = checked_topology;
     m_he.assign(3 * number_of_faces, Halfedge_record());
-    m_length_set.assign(3 * number_of_faces, 0);
+    m_out_begin.assign(m_nv + 1, 0);  // outgoing halfedges per vertex, counted as sources are set
+    if(checked_topology) std::vector<char>().swap(m_length_set);
+    else m_length_set.assign(3 * number_of_faces, 0);
   }
   /// Scratch memory for a builder, between `start_build()` and `finish_build()` (which
   /// overwrites it): the storage of the vertex stars.  A large temporary freed before the
@@ -87,27 +96,25 @@ public:
   /// blocks would then come from the heap and stay resident (measured with a separate
   /// temporary: +0.7 MB and +15 ms for 2,000 sources on bunny00).
   std::vector<Index>& build_scratch() { return m_out; }
-  void set_source(Index h, Index v) { m_he[h].source = v; }
+  void set_source(Index h, Index v)
+  {
+    m_he[h].source = v;
+    if(m_checked_topology) ++m_out_begin[v];  // (checked by finish_build() otherwise)
+  }
   void set_opposite(Index h, Index o) { m_he[h].opposite = o; }
-  void set_length(Index h, double l) { m_he[h].length = l; m_length_set[h] = 1; }
+  void set_length(Index h, double l)
+  {
+    m_he[h].length = l;
+    if(!m_checked_topology) m_length_set[h] = 1;
+  }
 
-  /// `checked_topology`: the caller guarantees vertex indices in range,
-  /// opposite halfedges that are each other's, and both halfedges of each
-  /// interior edge given the same length (the face graph reader does): those
-  /// checks (random accesses) are skipped.
-  void finish_build(bool checked_topology = false)
+  void finish_build()
   {
     const std::size_t nh = m_he.size();
-    for(std::size_t h = 0; h < nh && checked_topology; ++h) {
-      if(!m_length_set[h])
-        throw std::invalid_argument("Intrinsic_mesh::build: an edge has no length");
-      const double l = m_he[h].length;
-      if(!(l >= 0) || !std::isfinite(l))
-        throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
-    }
-    for(std::size_t h = 0; h < nh && !checked_topology; ++h) {
+    for(std::size_t h = 0; h < nh && !m_checked_topology; ++h) {
       if(m_he[h].source >= m_nv)
         throw std::invalid_argument("Intrinsic_mesh::build: vertex index out of range");
+      ++m_out_begin[m_he[h].source];
       const Index o = m_he[h].opposite;
       if(o != null_index && (o >= nh || m_he[o].opposite != Index(h)))
         throw std::invalid_argument("Intrinsic_mesh::build: inconsistent opposite halfedges");
@@ -117,9 +124,6 @@ public:
       if(o != null_index && m_length_set[o] && (o < h || !m_length_set[h])) m_he[h].length = m_he[o].length;
       else if(!m_length_set[h])
         throw std::invalid_argument("Intrinsic_mesh::build: an edge has no length");
-      const double l = m_he[h].length;
-      if(!(l >= 0) || !std::isfinite(l))
-        throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
     }
     std::vector<char>().swap(m_length_set);
     compute_face_and_vertex_data();
@@ -246,10 +250,24 @@ private:
     m_degenerate_face.assign(nf, 0);
     m_vflags.assign(m_nv, 0);
     std::vector<Angle_accumulator> angles(m_nv);
+    // vertex stars (CSR of the outgoing halfedges, each vertex's in increasing order), filled
+    // in the face loop from the counts: m_out_begin[v] runs from v's begin to its end there
+    {
+      Index acc = 0;
+      for(std::size_t v = 0; v <= m_nv; ++v) { const Index c = m_out_begin[v]; m_out_begin[v] = acc; acc += c; }
+    }
+    m_out.resize(nh);
     double sum = 0;
     for(std::size_t f = 0; f < nf; ++f) {
       Halfedge_record* r = &m_he[3 * f];
       const double l[3] = {r[0].length, r[1].length, r[2].length};
+      for(int i = 0; i < 3; ++i) {
+        if(r[i].source >= m_nv)  // (a face index map that is not one-to-one leaves some unset)
+          throw std::invalid_argument("Intrinsic_mesh::build: a halfedge has no source (face index map not one-to-one?)");
+        if(!(l[i] >= 0) || !std::isfinite(l[i]))
+          throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
+        m_out[m_out_begin[r[i].source]++] = Index(3 * f + i);
+      }
       sum += l[0]; sum += l[1]; sum += l[2];
       // Degenerate when an edge is negligible against the longest one or the
       // triangle inequality fails beyond rounding.  Zero-height faces with
@@ -268,10 +286,9 @@ private:
       }
       if(degenerate) continue;
       // twice the area, Kahan's formula with p >= q >= t
-      double p = l[0], q = l[1], t = l[2];
-      if(p < q) std::swap(p, q);
-      if(q < t) std::swap(q, t);
-      if(p < q) std::swap(p, q);
+      // (the sort without branches: they mispredict, and this runs once per face)
+      const double hi = std::max(l[0], l[1]), lo = std::min(l[0], l[1]);
+      const double p = std::max(hi, l[2]), t = std::min(lo, l[2]), q = std::max(lo, std::min(hi, l[2]));
       const double k = (p + (q + t)) * (t - (p - q)) * (t + (p - q)) * (p + (q - t));
       const double twice_area = k > 0 ? 0.5 * std::sqrt(k) : 0.;
       for(int i = 0; i < 3; ++i) {
@@ -285,13 +302,8 @@ private:
     }
     m_mean_length = nh ? sum / double(nh) : 0.;
 
-    // CSR of outgoing halfedges, each vertex's in increasing order
-    m_out_begin.assign(m_nv + 1, 0);
-    for(std::size_t h = 0; h < nh; ++h) ++m_out_begin[m_he[h].source];
-    Index acc = 0;
-    for(std::size_t v = 0; v <= m_nv; ++v) { acc += m_out_begin[v]; m_out_begin[v] = acc; }  // ends
-    m_out.resize(nh);
-    for(std::size_t h = nh; h-- > 0; ) m_out[--m_out_begin[m_he[h].source]] = Index(h);
+    for(std::size_t v = m_nv; v > 0; --v) m_out_begin[v] = m_out_begin[v - 1];  // ends -> begins
+    m_out_begin[0] = 0;
 
     // An interior vertex of (almost) no total angle is a cone so sharp that a
     // window passing it winds around it about pi / angle times, each turn one
@@ -322,6 +334,7 @@ private:
   }
 
   std::size_t m_nv = 0;
+  bool m_checked_topology = false;  // while building
   // everything per halfedge in one 16-byte record: the propagation reads a
   // halfedge's length, opposite and source together (and the face's other
   // lengths for its frame), and the three halfedges of a face are adjacent

@@ -39,7 +39,7 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
   // Filled in place, each edge's length computed once.
   const std::size_t nv = num_vertices(tm), nf = num_faces(tm), nh = num_halfedges(tm);
   const auto him = CGAL::get_initialized_halfedge_index_map(tm);
-  out.start_build(nv, nf);
+  out.start_build(nv, nf, true);
   // first pass: the corners, and where each halfedge of `tm` went
   std::vector<Index>& position = out.build_scratch();
   position.assign(nh, null_index);
@@ -57,7 +57,9 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
       position[hi] = Index(3 * fi + i);
       h = next(h, tm);
     }
-    if(h != h0) throw std::invalid_argument("the mesh has a face that is not a triangle");
+    if(h != h0)
+      throw std::invalid_argument("exact geodesics: the input is not a triangle mesh (triangulate it "
+                                  "first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces())");
   }
   // second pass, by edges: lengths and opposite halfedges (the two halfedges of an edge are
   // usually adjacent in `tm`'s order: writing both sides beats looking up the face across)
@@ -70,7 +72,7 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
     if(hi != null_index) { out.set_length(hi, l); out.set_opposite(hi, oi); }
     if(oi != null_index) { out.set_length(oi, l); out.set_opposite(oi, hi); }
   }
-  out.finish_build(true);
+  out.finish_build();
 }
 
 } // namespace internal
