@@ -13,6 +13,7 @@
 #include "mesh_quality.h"   // benchmark/: the shape figures of the benchmark tables
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
@@ -100,12 +101,22 @@ TEST_P(Simplified, keeps_the_topology_and_the_vertex_count)
   ASSERT_EQ(r.moved_samples.size(), r.iterations);
   ASSERT_EQ(r.seconds_per_iteration.size(), r.iterations);
   EXPECT_GE(r.iterations, 1u);
-  // the output iterate is better than the start, in the largest and the mean deviation
+  // the output iterate is better than the start, in the largest and the mean deviation, and it
+  // is the iterate of smallest mean deviation among those whose largest deviation is within 5 %
+  // of the run's smallest
   ASSERT_LE(r.output_iteration, r.iterations);
   EXPECT_GT(r.output_iteration, 0u);
   EXPECT_LT(r.max_relative_deviation[r.output_iteration], r.max_relative_deviation.front());
   EXPECT_LT(r.mean_relative_deviation[r.output_iteration], r.mean_relative_deviation.front());
-  for(double d : r.max_relative_deviation) EXPECT_GE(d, r.max_relative_deviation[r.output_iteration]);
+  const double smallest_max = *std::min_element(r.max_relative_deviation.begin(), r.max_relative_deviation.end());
+  EXPECT_LE(r.max_relative_deviation[r.output_iteration], 1.05 * smallest_max);
+  for(std::size_t i = 0; i <= r.iterations; ++i) {
+    if(!(r.max_relative_deviation[i] <= 1.05 * smallest_max)) continue;
+    EXPECT_GE(r.mean_relative_deviation[i], r.mean_relative_deviation[r.output_iteration]) << "iterate " << i;
+    if(r.mean_relative_deviation[i] == r.mean_relative_deviation[r.output_iteration]) {
+      EXPECT_LE(i, r.output_iteration);
+    }
+  }
 }
 
 std::vector<Topology_case> topology_cases()
@@ -283,6 +294,36 @@ struct Stop_after
   }
 };
 
+// the output iterate of the improved mode, on the deviations of bunny00 -> 5,000 (CLI seed 0),
+// where the largest deviation never went below the start's while the mean fell by 16 %
+TEST(Best_iterate, smallest_mean_within_five_percent_of_the_smallest_largest_deviation)
+{
+  using SMGD::internal::Best_iterate;
+  const double max_dev[] = {0.4295, 0.4532, 0.4732, 0.4631, 0.4631, 0.4631, 0.4339, 0.4339, 0.4521, 0.4339, 0.4339};
+  const double mean_dev[] = {0.1881, 0.1769, 0.1694, 0.1649, 0.1623, 0.1608, 0.1600, 0.1590, 0.1585, 0.1582, 0.1581};
+  Best_iterate bunny(1.05);
+  for(std::size_t i = 0; i < 11; ++i) bunny.offer(i, max_dev[i], mean_dev[i], {SMGD::internal::Index(i)});
+  EXPECT_EQ(bunny.chosen().iteration, 10u);
+  EXPECT_EQ(bunny.chosen().samples, std::vector<SMGD::internal::Index>{10});
+  Best_iterate strict(1.);  // band 1: the smallest largest deviation, the later on ties
+  for(std::size_t i = 0; i < 11; ++i) strict.offer(i, max_dev[i], mean_dev[i], {});
+  EXPECT_EQ(strict.chosen().iteration, 0u);
+
+  // a low mean with a largest deviation out of the band is not taken; equal deviations: the later
+  Best_iterate b(1.05);
+  b.offer(0, 0.30, 0.20, {});
+  b.offer(1, 0.50, 0.10, {});
+  b.offer(2, 0.31, 0.15, {});
+  EXPECT_EQ(b.chosen().iteration, 2u);
+  b.offer(3, 0.31, 0.15, {});
+  EXPECT_EQ(b.chosen().iteration, 3u);
+  b.offer(4, 0.20, 0.19, {});  // the band shrinks to 0.21: only iterate 4 is in it
+  EXPECT_EQ(b.chosen().iteration, 4u);
+  b.offer(5, std::numeric_limits<double>::quiet_NaN(), 0.01, {});  // NaN is never better
+  EXPECT_EQ(b.chosen().iteration, 4u);
+  EXPECT_THROW(Best_iterate(1.05).chosen(), std::logic_error);
+}
+
 TEST(Interface, the_visitor_sees_every_iteration_and_can_stop)
 {
   const Mesh& m = cached_mesh("elephant");
@@ -414,6 +455,20 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 // triangles with angles 30-30-120, the best a flat star of three can do) gets a fourth edge, and
 // then a position where its star is good; the same star lifted into a tip (a corner of a regular tetrahedron:
 // valence 3 is right there) is left alone
+// A flip's guards see its own two triangles: on armadillo -> 2,000 with seed 2 a valence flip
+// in a thin part crossed another sheet, and the later steps made a fold of it (Q 0.38).  Flips
+// whose triangles cross another part of the output are undone.
+TEST(Output_optimisation, flips_that_cross_another_part_are_undone)
+{
+  const Mesh& m = cached_mesh("armadillo");
+  Mesh out;
+  const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(2000).random_seed(2u));
+  EXPECT_GT(r.flips, 0u);
+  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  EXPECT_GE(smgd_bench::shape_quality(out).q_min, 0.5);
+}
+
 TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not)
 {
   Mesh grid;

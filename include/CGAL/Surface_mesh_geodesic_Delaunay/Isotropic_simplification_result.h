@@ -53,8 +53,9 @@ struct Isotropic_simplification_result
   /// the mean deviation of the samples, indexed as `max_relative_deviation`
   std::vector<double> mean_relative_deviation;
   /// the iteration whose samples are output, before the border and repair steps below: with
-  /// `Evolution_mode::IMPROVED` the one of smallest largest deviation (the later on ties; 0 is
-  /// the initial samples), with `Evolution_mode::PAPER` the last one
+  /// `Evolution_mode::IMPROVED`, of the iterates whose largest deviation is within 5 % of the
+  /// smallest largest deviation of the run, the one of smallest mean deviation (the later on
+  /// ties; 0 is the initial samples); with `Evolution_mode::PAPER` the last one
   std::size_t output_iteration = 0;
   /// the number of samples that moved in each iteration (entry `i - 1` for iteration `i`)
   std::vector<std::size_t> moved_samples;

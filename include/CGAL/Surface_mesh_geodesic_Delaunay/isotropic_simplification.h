@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Edge_farthest_point_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Sample_evolution.h>
@@ -468,10 +469,12 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   internal::Sample_evolution::Step step = evaluate();
   result.seconds_initial_triangulation = internal::seconds_since(t_initial);
   bool go_on = internal::call_visitor(visitor, result);
-  // IMPROVED outputs the iterate of smallest largest deviation (ties: the later): the moves are
-  // local, so an iteration can raise the largest deviation somewhere; PAPER the last one
-  std::vector<internal::Index> best_samples = samples;
-  std::size_t best_iteration = 0;
+  // IMPROVED outputs the iterate of smallest mean deviation whose largest deviation is within 5 %
+  // of the run's smallest (see Best_iterate: the moves are local, so an iteration can raise the
+  // largest deviation somewhere); PAPER the last one
+  internal::Best_iterate best(1.05);
+  if(mode != Evolution_mode::PAPER)
+    best.offer(0, step.max_relative_deviation, step.mean_relative_deviation, samples);
   while(go_on && result.iterations < max_iterations && !(step.max_relative_deviation < tolerance)) {
     const auto t_iteration = std::chrono::steady_clock::now();
     const std::size_t moved = evolution.apply(samples, step, rule.independent_moves);
@@ -483,16 +486,15 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     ++result.iterations;
     result.moved_samples.push_back(moved);
     result.seconds_per_iteration.push_back(internal::seconds_since(t_iteration));
-    if(mode == Evolution_mode::PAPER || !(step.max_relative_deviation > result.max_relative_deviation[best_iteration])) {
-      best_samples = samples;
-      best_iteration = result.iterations;
-    }
+    if(mode != Evolution_mode::PAPER)
+      best.offer(result.iterations, step.max_relative_deviation, step.mean_relative_deviation, samples);
     go_on = internal::call_visitor(visitor, result);
   }
   result.cancelled = !go_on;
-  result.output_iteration = best_iteration;
-  if(best_iteration != result.iterations) {
-    samples = best_samples;
+  result.output_iteration = result.iterations;
+  if(mode != Evolution_mode::PAPER && best.chosen().iteration != result.iterations) {
+    result.output_iteration = best.chosen().iteration;
+    samples = best.chosen().samples;
     relabel();
   }
 
@@ -541,8 +543,17 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     auto squared_distance_to_input = [&r](const typename Gt::Point_3& p) {
       return r.squared_distance_to_input(p);
     };
+    // flips whose new edge passes through another part of the surface are undone (see
+    // undo_intersecting_flips(): their guards are local)
+    std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> flipped;
+    auto keep_flips = [&](std::size_t flips) {
+      if(flips > 0) flips -= internal::undo_intersecting_flips(tm_out, out_vpm, Gt(), flipped);
+      flipped.clear();
+      result.flips += flips;
+      return flips;
+    };
     for(std::size_t k = 0; k < relaxation_steps; ++k) {
-      result.flips += internal::valence_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input);
+      keep_flips(internal::valence_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, &flipped));
       r.step(tm_out, out_vpm);
     }
     // then the worst triangles alone (measured on bunny00, armadillo, refined_elephant -> 2,000
@@ -551,7 +562,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // of an edge under 35 degrees, then the vertices of the triangles short of Q 0.6 or 30
     // degrees (with a 10 % margin) moved on the input to where their star is best
     const double degree = std::acos(-1.) / 180;
-    result.flips += internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree);
+    keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree, &flipped));
     r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
@@ -561,8 +572,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // there): it gets a fourth edge, and the worst triangles are treated again.  Done last and
     // only where such a star is left (flipping them before the relaxation instead changed the
     // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
-    const std::size_t valence_3 = internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input);
-    result.flips += valence_3;
+    const std::size_t valence_3 = keep_flips(internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input, &flipped));
     if(valence_3 > 0) r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);

@@ -486,7 +486,8 @@ bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kern
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
-                            const SquaredDistanceToInput& squared_distance_to_input)
+                            const SquaredDistanceToInput& squared_distance_to_input,
+                            std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>* flipped = nullptr)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -520,6 +521,7 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
     }
     if(best_edge == boost::graph_traits<PolygonMesh>::null_halfedge()) continue;
     CGAL::Euler::flip_edge(best_edge, out);
+    if(flipped) flipped->push_back(best_edge);
     ++flips;
   }
   return flips;
@@ -537,7 +539,8 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
-                          const SquaredDistanceToInput& squared_distance_to_input)
+                          const SquaredDistanceToInput& squared_distance_to_input,
+                          std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>* flipped = nullptr)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -586,6 +589,7 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       if(worst_new < worst_old && worst_new < 0.4) continue;
       if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
       CGAL::Euler::flip_edge(h, out);
+      if(flipped) flipped->push_back(h);
       put(valence_of, a, va - 1); put(valence_of, b, vb - 1);
       put(valence_of, c, vc + 1); put(valence_of, d, vd + 1);
       ++this_sweep;
@@ -607,7 +611,8 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
-                        const SquaredDistanceToInput& squared_distance_to_input, double threshold, double margin)
+                        const SquaredDistanceToInput& squared_distance_to_input, double threshold, double margin,
+                        std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>* flipped = nullptr)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -634,12 +639,57 @@ std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_
       if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
       if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
       CGAL::Euler::flip_edge(h, out);
+      if(flipped) flipped->push_back(h);
       ++this_sweep;
     }
     flips += this_sweep;
     if(this_sweep == 0) break;
   }
   return flips;
+}
+
+/*
+ * Undoes the flips of `flipped` (edges given by a halfedge, in the order flipped) whose faces
+ * intersect another face of `out`.  A flip's guards see its own two triangles only: in a thin
+ * part the new edge can pass through a nearby sheet (seen on armadillo -> 2,000, seed 2: the
+ * third round of valence flips left 4 intersecting pairs, and the output ended at Q 0.38).
+ * The whole output is checked (PMP::self_intersections) and the latest flip touching an
+ * intersecting face is undone first, round after round, until no flipped edge touches one (at
+ * most 8 rounds; an undo that would make an edge twice is skipped).  Intersections the flips
+ * did not make are left.  Returns the number of flips undone.
+ */
+template <class PolygonMesh, class OutputVpm, class Kernel>
+std::size_t undo_intersecting_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
+                                    std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>& flipped)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  std::size_t undone = 0;
+  for(std::size_t round = 0; round < 8 && !flipped.empty(); ++round) {
+    std::vector<std::pair<face_descriptor, face_descriptor> > pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(faces(out), out, std::back_inserter(pairs),
+                                                      CGAL::parameters::vertex_point_map(vpm).geom_traits(Kernel()));
+    if(pairs.empty()) break;
+    std::vector<face_descriptor> bad;
+    for(const auto& fp : pairs) { bad.push_back(fp.first); bad.push_back(fp.second); }
+    std::sort(bad.begin(), bad.end());
+    auto is_bad = [&](face_descriptor f) { return std::binary_search(bad.begin(), bad.end(), f); };
+    std::size_t this_round = 0;
+    for(std::size_t k = flipped.size(); k-- > 0; ) {
+      const halfedge_descriptor h = flipped[k];
+      if(!is_bad(face(h, out)) && !is_bad(face(opposite(h, out), out))) continue;
+      // back to the other diagonal of the quad, unless that is an edge already
+      const auto c = target(next(h, out), out), d = target(next(opposite(h, out), out), out);
+      if(c == d || halfedge(c, d, out).second) continue;
+      CGAL::Euler::flip_edge(h, out);
+      flipped.erase(flipped.begin() + std::ptrdiff_t(k));
+      ++this_round;
+      break;   // one per round: the others may be fine once this one is back
+    }
+    undone += this_round;
+    if(this_round == 0) break;
+  }
+  return undone;
 }
 
 } // namespace internal
