@@ -670,10 +670,11 @@ std::size_t undo_intersecting_flips(PolygonMesh& out, const OutputVpm& vpm, cons
     CGAL::Polygon_mesh_processing::self_intersections(faces(out), out, std::back_inserter(pairs),
                                                       CGAL::parameters::vertex_point_map(vpm).geom_traits(Kernel()));
     if(pairs.empty()) break;
-    std::vector<face_descriptor> bad;
-    for(const auto& fp : pairs) { bad.push_back(fp.first); bad.push_back(fp.second); }
-    std::sort(bad.begin(), bad.end());
-    auto is_bad = [&](face_descriptor f) { return std::binary_search(bad.begin(), bad.end(), f); };
+    // (a property map: face descriptors need not be ordered)
+    auto bad = get(CGAL::dynamic_face_property_t<bool>(), out);
+    for(face_descriptor f : faces(out)) put(bad, f, false);
+    for(const auto& fp : pairs) { put(bad, fp.first, true); put(bad, fp.second, true); }
+    auto is_bad = [&](face_descriptor f) { return get(bad, f); };
     std::size_t this_round = 0;
     for(std::size_t k = flipped.size(); k-- > 0; ) {
       const halfedge_descriptor h = flipped[k];
