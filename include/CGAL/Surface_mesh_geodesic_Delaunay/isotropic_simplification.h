@@ -563,7 +563,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // degrees (with a 10 % margin) moved on the input to where their star is best
     const double degree = std::acos(-1.) / 180;
     keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree, &flipped));
-    r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
+    // (8 passes at most, each only after one that moved: with 4, three triangles of armadillo ->
+    // 2,000 seed 2 were still climbing at Q 0.58, and Qmin stayed at 0.62-0.64 on three others)
+    r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)
@@ -573,7 +575,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // only where such a star is left (flipping them before the relaxation instead changed the
     // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
     const std::size_t valence_3 = keep_flips(internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input, &flipped));
-    if(valence_3 > 0) r.raise_worst_triangles(tm_out, out_vpm, 1.1, 4, 0.05, 0.25);
+    if(valence_3 > 0) r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);
