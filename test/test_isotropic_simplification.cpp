@@ -451,10 +451,6 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
 
-// valence_3_flips(): a vertex put at the centroid of a triangle of a flat grid (a star of three
-// triangles with angles 30-30-120, the best a flat star of three can do) gets a fourth edge, and
-// then a position where its star is good; the same star lifted into a tip (a corner of a regular tetrahedron:
-// valence 3 is right there) is left alone
 // A flip's guards see its own two triangles: on armadillo -> 2,000 with seed 2 a valence flip
 // in a thin part crossed another sheet, and the later steps made a fold of it (Q 0.38).  Flips
 // whose triangles cross another part of the output are undone.
@@ -469,6 +465,10 @@ TEST(Output_optimisation, flips_that_cross_another_part_are_undone)
   EXPECT_GE(smgd_bench::shape_quality(out).q_min, 0.5);
 }
 
+// valence_3_flips(): a vertex put at the centroid of a triangle of a flat grid (a star of three
+// triangles with angles 30-30-120, the best a flat star of three can do) gets a fourth edge, and
+// then a position where its star is good; the same star lifted into a tip (a corner of a regular tetrahedron:
+// valence 3 is right there) is left alone
 TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not)
 {
   Mesh grid;
