@@ -6,13 +6,16 @@
 //
 //   isotropic_simplification INPUT OUTPUT --vertices N [--iterations K] [--tolerance T]
 //                            [--seed S] [--threads T] [--mode paper|improved]
-//                            [--sampling farthest|random] [--relaxation-steps K] [--quiet]
+//                            [--sampling farthest|random] [--relaxation-steps K] [--no-fit]
+//                            [--quiet]
 //
 // --mode: the evolution rule (default improved; paper = the rule of the paper as stated).
 // --sampling: the initial samples (default farthest: farthest points along mesh edges).
 // --relaxation-steps: rounds of output optimisation, flips and projected relaxation (default 3,
-// 0 with --mode paper); after them, when K > 0, the worst triangles are treated and a last
-// sweep evens out the shapes.
+// 0 with --mode paper); after them, when K > 0, the worst triangles are treated, a last
+// sweep evens out the shapes and the output is fitted to the input (its vertices moved off the
+// input along their normals, so that it crosses the input: a lower Hausdorff distance).
+// --no-fit: no fit to the input (every output vertex stays on the input surface).
 // OUTPUT: any format CGAL writes, by extension (.off .ply .obj .stl), written atomically
 // (temporary file, then rename) and never over INPUT.  Progress on stderr, one line per
 // iteration (unless --quiet); a summary on stdout as key=value pairs.  Errors: one line on
@@ -48,7 +51,7 @@ using smgd_cli::parse_unsigned;
 
 const char* const usage =
   "usage: isotropic_simplification INPUT OUTPUT --vertices N [--iterations K] [--tolerance T] [--seed S] "
-  "[--threads T] [--mode paper|improved] [--sampling farthest|random] [--relaxation-steps K] [--quiet]";
+  "[--threads T] [--mode paper|improved] [--sampling farthest|random] [--relaxation-steps K] [--no-fit] [--quiet]";
 
 // one line per iteration on stderr
 struct Progress
@@ -85,7 +88,7 @@ int main(int argc, char** argv)
     std::vector<std::string> positional;
     long long vertices = -1, iterations = -1, seed = 0, threads = -1, relaxation_steps = -1;
     double tolerance = 0;
-    bool quiet = false;
+    bool quiet = false, fit = true;
     SMGD::Evolution_mode mode = SMGD::Evolution_mode::DEFAULT;
     SMGD::Sampling_strategy sampling = SMGD::Sampling_strategy::FARTHEST_POINT;
     for(std::size_t i = 0; i < args.size(); ++i) {
@@ -122,6 +125,7 @@ int main(int argc, char** argv)
         else throw Usage_error("--sampling: expected random or farthest, got '" + m + "'");
       }
       else if(a == "--relaxation-steps") relaxation_steps = (long long)parse_unsigned(value(), "--relaxation-steps");
+      else if(a == "--no-fit") fit = false;
       else if(a == "--quiet") quiet = true;
       else if(a == "--help" || a == "-h") { std::cout << usage << "\n"; return 0; }
       else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
@@ -161,8 +165,8 @@ int main(int argc, char** argv)
     Mesh out;
     // our tags are free functions that append to a pack; CGAL's own tags chain as members
     namespace P = SMGD::parameters;
-    auto np = P::sampling_strategy(
-                P::tolerance(P::evolution_mode(P::number_of_vertices(std::size_t(vertices)), mode), tolerance), sampling)
+    auto np = P::fit_to_input(P::sampling_strategy(
+                P::tolerance(P::evolution_mode(P::number_of_vertices(std::size_t(vertices)), mode), tolerance), sampling), fit)
                 .random_seed((unsigned int)seed)
                 .visitor(std::ref(progress))
                 .number_of_relaxation_steps(relaxation_steps >= 0 ? std::size_t(relaxation_steps)
@@ -186,13 +190,13 @@ int main(int argc, char** argv)
     std::printf("vertices=%zu faces=%zu iterations=%zu output_iteration=%zu max_deviation=%.6g mean_deviation=%.6g "
                 "samples_added_by_repair=%zu valid=%d time_s=%.4g sampling_s=%.4g initial_s=%.4g "
                 "labelling_s=%.4g candidates_s=%.4g repair_s=%.4g extraction_s=%.4g relaxation_s=%.4g "
-                "propagations=%zu reused=%zu flips=%zu\n",
+                "propagations=%zu reused=%zu flips=%zu fitted=%zu\n",
                 std::size_t(num_vertices(out)), std::size_t(num_faces(out)), r.iterations, r.output_iteration,
                 r.max_relative_deviation[r.output_iteration], r.mean_relative_deviation[r.output_iteration],
                 r.samples_added_by_repair,
                 int(r.valid), r.seconds_total, r.seconds_sampling, r.seconds_initial_triangulation,
                 r.seconds_labelling, r.seconds_candidates, r.seconds_repair, r.seconds_extraction,
-                r.seconds_relaxation, r.propagations, r.reused_propagations, r.flips);
+                r.seconds_relaxation, r.propagations, r.reused_propagations, r.flips, r.fitted_vertices);
     return 0;
   } catch(const Usage_error& e) {
     std::cerr << "isotropic_simplification: " << e.what() << " (" << usage << ")\n";

@@ -22,6 +22,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/boost/graph/generators.h>
@@ -415,8 +416,8 @@ TEST(Output_optimisation, raises_the_worst_and_mean_triangle_quality)
 // of Q 0.6 or 30 degrees moved on the input) and the last sweep, after the rounds of flips and
 // relaxation: measured on elephant -> 400, the rounds alone leave a smallest angle of 14.6
 // degrees (Qmin 0.35; this test fails so with the three steps switched off), the library's
-// output has 32.0 degrees (Qmin 0.64); its vertices stay on the input, the output does not
-// self-intersect
+// output has 32.0 degrees (Qmin 0.64); without the fit to the input its vertices stay on the
+// input, the output does not self-intersect
 TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 {
   const Mesh& m = cached_mesh("elephant");
@@ -434,7 +435,7 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
     }
   }
   Mesh out;
-  SMGD::isotropic_simplification(m, out, P::number_of_vertices(400));
+  SMGD::isotropic_simplification(m, out, P::fit_to_input(P::number_of_vertices(400), false));
   const smgd_bench::Mesh_quality before = smgd_bench::shape_quality(rounds_only), after = smgd_bench::shape_quality(out);
   EXPECT_LT(before.min_angle_degrees, 20.);
   EXPECT_GE(after.min_angle_degrees, 30.);
@@ -449,6 +450,62 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
                            CGAL::square(box.zmax() - box.zmin());
   SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
+}
+
+// internal::closest_point_in_triangle() against CGAL's point-triangle distance, on random points
+// around random triangles (some nearly degenerate): the same squared distance up to 1e-12
+// relative, weights in [0, 1] summing to 1
+TEST(Output_optimisation, closest_point_in_a_triangle_matches_CGAL)
+{
+  CGAL::Random rnd(7);
+  auto coordinate = [&](double s) { return rnd.get_double(-s, s); };
+  for(int t = 0; t < 2000; ++t) {
+    double a[3], b[3], c[3], p[3], w[3];
+    const double thin = (t % 4 == 0) ? 1e-6 : 1.;
+    for(int k = 0; k < 3; ++k) { a[k] = coordinate(1); b[k] = coordinate(1); p[k] = coordinate(3); }
+    for(int k = 0; k < 3; ++k) c[k] = 0.5 * (a[k] + b[k]) + thin * coordinate(1);
+    const double d = SMGD::internal::closest_point_in_triangle(p, a, b, c, w);
+    const K::Triangle_3 tri(Point(a[0], a[1], a[2]), Point(b[0], b[1], b[2]), Point(c[0], c[1], c[2]));
+    const double expected = CGAL::squared_distance(Point(p[0], p[1], p[2]), tri);
+    ASSERT_NEAR(d, expected, 1e-12 * (std::max)(1., expected)) << "triangle " << t;
+    for(int k = 0; k < 3; ++k) { EXPECT_GE(w[k], 0.); EXPECT_LE(w[k], 1.); }
+    EXPECT_NEAR(w[0] + w[1] + w[2], 1., 1e-12);
+  }
+}
+
+// The fit to the input (last step of the output optimisation) moves the vertices along their
+// normals only: the same faces as without it, most vertices off the input, no self-intersection,
+// the shape targets kept, and the output closer to the input.  Measured on bunny00 -> 2,000
+// (seed 1): symmetric Hausdorff distance 0.92 -> 0.63 % of the diagonal; asserted: below 0.8
+// times the unfitted one.
+TEST(Output_optimisation, the_fit_to_the_input_lowers_the_Hausdorff_distance)
+{
+  const Mesh& m = cached_mesh("bunny00");
+  Mesh on, fitted;
+  const auto r_on = SMGD::isotropic_simplification(m, on, P::fit_to_input(P::number_of_vertices(2000).random_seed(1u), false));
+  const auto r = SMGD::isotropic_simplification(m, fitted, P::number_of_vertices(2000).random_seed(1u));
+  EXPECT_EQ(r_on.fitted_vertices, 0u);
+  EXPECT_GT(r.fitted_vertices, 1000u);
+  ASSERT_EQ(num_vertices(on), num_vertices(fitted));
+  ASSERT_EQ(num_faces(on), num_faces(fitted));
+  for(auto f : faces(on)) {
+    std::vector<std::size_t> a, b;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, on), on)) a.push_back(std::size_t(v));
+    for(auto v : CGAL::vertices_around_face(halfedge(f, fitted), fitted)) b.push_back(std::size_t(v));
+    ASSERT_EQ(a, b) << "face " << std::size_t(f);
+  }
+  std::size_t off = 0;
+  SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
+  const smgd_bench::Mesh_quality q_on = smgd_bench::mesh_quality(on, m, smgd_bench::Hausdorff_sampling(), true);
+  const smgd_bench::Mesh_quality q = smgd_bench::mesh_quality(fitted, m, smgd_bench::Hausdorff_sampling(), true);
+  const double diagonal = q.hausdorff_percent_of_diagonal > 0 ? q.hausdorff / q.hausdorff_percent_of_diagonal * 100 : 1;
+  for(auto v : vertices(fitted))
+    if(input.squared_distance_to_input(fitted.point(v)) > CGAL::square(1e-6 * diagonal)) ++off;
+  EXPECT_GT(off, num_vertices(fitted) / 2);
+  EXPECT_FALSE(q.topology.self_intersecting);
+  EXPECT_GE(q.q_min, 0.6);
+  EXPECT_GE(q.min_angle_degrees, 30.);
+  EXPECT_LT(q.hausdorff_percent_of_diagonal, 0.8 * q_on.hausdorff_percent_of_diagonal);
 }
 
 // A flip's guards see its own two triangles: on armadillo -> 2,000 with seed 2 a valence flip

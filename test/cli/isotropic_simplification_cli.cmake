@@ -64,6 +64,19 @@ file(SHA256 "${WORK}/b.off" hb)
 if(NOT ha STREQUAL hb)
   fail("seed 7 gave different files with 1 and 2 threads")
 endif()
+if(NOT out MATCHES "fitted=[1-9]")
+  fail("seed_b: no vertex fitted to the input: '${out}'")
+endif()
+
+# --no-fit: no vertex fitted to the input, so another file
+run(no_fit ok "" "${elephant}" "${WORK}/c.off" --vertices 150 --seed 7 --threads 2 --quiet --no-fit)
+if(NOT out MATCHES "fitted=0( |\n|$)")
+  fail("no_fit: the summary does not say fitted=0: '${out}'")
+endif()
+file(SHA256 "${WORK}/c.off" hc)
+if(ha STREQUAL hc)
+  fail("--no-fit gave the same file as the default")
+endif()
 
 # --- bad input ------------------------------------------------------------------------------
 run(no_args error "usage" )

@@ -77,6 +77,9 @@ struct Isotropic_simplification_result
   std::size_t reused_propagations = 0;
   /// the number of edge flips of the output optimisation (`number_of_relaxation_steps`)
   std::size_t flips = 0;
+  /// the number of output vertices moved off the input surface along their normals by the fit
+  /// to the input (`fit_to_input`)
+  std::size_t fitted_vertices = 0;
   /// seconds spent choosing the initial samples
   double seconds_sampling = 0;
   /// seconds spent on the triangulation of the initial samples and its candidates' distances
@@ -96,8 +99,8 @@ struct Isotropic_simplification_result
   double seconds_repair = 0;
   /// seconds spent writing the output mesh
   double seconds_extraction = 0;
-  /// seconds spent optimising the output (flips and relaxation, `number_of_relaxation_steps`;
-  /// with one thread, also building the search trees on the input)
+  /// seconds spent optimising the output (flips, relaxation and the fit to the input,
+  /// `number_of_relaxation_steps`; with one thread, also building the search trees on the input)
   double seconds_relaxation = 0;
   /// seconds from the call to the return
   double seconds_total = 0;

@@ -20,6 +20,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Edge_farthest_point_sampling.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Fit_to_input.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Sample_evolution.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
@@ -156,6 +157,18 @@ decltype(auto) visitor_of(const NamedParameters& np, Default_isotropic_simplific
     return CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
 }
 
+// a vertex_to_vertex_map for the extraction that records the (output vertex, input vertex) pairs
+template <class OutVertex, class InVertex>
+struct Origin_recorder
+{
+  typedef OutVertex key_type;
+  typedef InVertex value_type;
+  typedef InVertex reference;
+  typedef boost::writable_property_map_tag category;
+  std::vector<std::pair<OutVertex, InVertex> >* pairs;
+  friend void put(const Origin_recorder& r, OutVertex o, InVertex v) { r.pairs->emplace_back(o, v); }
+};
+
 template <class Visitor>
 bool call_visitor(Visitor& v, const Isotropic_simplification_result& r) { return v.iteration_done(r); }
 template <class Visitor>
@@ -216,6 +229,15 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       lengths (the topology and the vertex count stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{fit_to_input}
+ *     \cgalParamDescription{after the output optimisation (when `number_of_relaxation_steps` is not
+ *       0), whether the interior output vertices move off the input surface along their normals
+ *       by a least-squares offset to the input's vertices, so that the output crosses the input
+ *       instead of lying inside its curved parts (the symmetric Hausdorff distance falls by a
+ *       third on the benchmark's meshes); `false` keeps every output vertex on the input}
+ *     \cgalParamType{`bool`}
+ *     \cgalParamDefault{`true`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{tolerance}
  *     \cgalParamDescription{stop when the largest deviation of a sample is below this value}
@@ -334,6 +356,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
                      std::size_t(mode == Evolution_mode::PAPER ? 0 : 3));
   if(!(tolerance >= 0))
     throw std::invalid_argument("isotropic simplification: the tolerance must be >= 0");
+  const bool fit = choose_parameter(get_parameter(np_in, internal_np::fit_to_input), true);
 
   Triangulation dt(tm_in, np_in);   // checks that the mesh is made of triangles
   const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
@@ -531,7 +554,20 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   result.seconds_repair = internal::seconds_since(t_repair);
 
   const auto t_extract = std::chrono::steady_clock::now();
-  dt.extract(tm_out, np_out);
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor out_vertex;
+  // (output vertex, input vertex of its sample), for the fit to the input; a map the caller
+  // passed in `np_out` is written from them
+  std::vector<std::pair<out_vertex, vertex_descriptor> > origins;
+  const bool fitting = fit && relaxation_steps > 0;
+  if(fitting) {
+    dt.extract(tm_out, np_out.vertex_to_vertex_map(internal::Origin_recorder<out_vertex, vertex_descriptor>{&origins}));
+    if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_2, CGAL::internal_np::vertex_to_vertex_map_t>::value) {
+      auto user_map = get_parameter(np_out, CGAL::internal_np::vertex_to_vertex_map);
+      for(const auto& o : origins) put(user_map, o.first, o.second);
+    }
+  } else {
+    dt.extract(tm_out, np_out);
+  }
   result.seconds_extraction = internal::seconds_since(t_extract);
   const auto t_relax = std::chrono::steady_clock::now();
   if(relaxation_steps > 0 && !faces(tm_out).empty()) {
@@ -576,6 +612,20 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // later steps' course: on four seeds of armadillo -> 2,000 once Q 0.38 was left)
     const std::size_t valence_3 = keep_flips(internal::valence_3_flips(tm_out, out_vpm, Gt(), squared_distance_to_input, &flipped));
     if(valence_3 > 0) r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
+    // last, the output moved across the input (see internal::fit_to_input()): each input vertex
+    // is matched from the output vertex of its cell's sample
+    if(fitting) {
+      std::vector<out_vertex> out_of_input(nv, boost::graph_traits<PolygonMesh>::null_vertex());
+      for(const auto& o : origins) out_of_input[std::size_t(get(vim, o.second))] = o.first;
+      std::vector<typename Gt::Point_3> points(nv);
+      std::vector<out_vertex> start(nv, boost::graph_traits<PolygonMesh>::null_vertex());
+      for(std::size_t i = 0; i < nv; ++i) {
+        points[i] = get(vpm, vertex_of[i]);
+        const std::size_t l = dt.label(vertex_of[i]);
+        if(l < dt.number_of_samples()) start[i] = out_of_input[std::size_t(get(vim, dt.samples()[l]))];
+      }
+      result.fitted_vertices = internal::fit_to_input(tm_out, out_vpm, Gt(), points, start, threads, 0.7, 0.25, 1.1);
+    }
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
   result.seconds_total = internal::seconds_since(t_start);

@@ -56,7 +56,8 @@ using namespace CGAL::internal_np;
   X(number_of_vertices_t, number_of_vertices)                                                    \
   X(evolution_mode_t, evolution_mode)                                                            \
   X(initial_samples_t, initial_samples)                                                          \
-  X(sampling_strategy_t, sampling_strategy)
+  X(sampling_strategy_t, sampling_strategy)                                                      \
+  X(fit_to_input_t, fit_to_input)
 
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_DECLARE_TAG(TAG, NAME) enum TAG { NAME };
 CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_TAG_LIST(CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_DECLARE_TAG)

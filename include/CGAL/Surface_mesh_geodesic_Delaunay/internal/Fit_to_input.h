@@ -1,0 +1,278 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_FIT_TO_INPUT_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_FIT_TO_INPUT_H
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
+
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+namespace internal {
+
+// The point of the triangle abc nearest to p, as barycentric weights w (of a, b, c): the
+// region of the triangle's plane p projects into decides whether it is a corner, a point of
+// an edge or an interior point.  Returns the squared distance.
+inline double closest_point_in_triangle(const double p[3], const double a[3], const double b[3], const double c[3],
+                                        double w[3])
+{
+  auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double ac[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  auto set = [&](double wa, double wb, double wc) { w[0] = wa; w[1] = wb; w[2] = wc; };
+  if(d1 <= 0 && d2 <= 0) set(1, 0, 0);
+  else {
+    const double bp[3] = {p[0] - b[0], p[1] - b[1], p[2] - b[2]};
+    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    const double cp[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    if(d3 >= 0 && d4 <= d3) set(0, 1, 0);
+    else if(d6 >= 0 && d5 <= d6) set(0, 0, 1);
+    else if(vc <= 0 && d1 >= 0 && d3 <= 0) { const double t = d1 / (d1 - d3); set(1 - t, t, 0); }
+    else if(vb <= 0 && d2 >= 0 && d6 <= 0) { const double t = d2 / (d2 - d6); set(1 - t, 0, t); }
+    else if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+      const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+      set(0, 1 - t, t);
+    } else {
+      const double sum = va + vb + vc;
+      if(!(sum > 0)) set(1, 0, 0);   // a degenerate triangle: its first corner
+      else set(va / sum, vb / sum, vc / sum);
+    }
+  }
+  double d = 0;
+  for(int k = 0; k < 3; ++k) {
+    const double q = w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
+    d += (p[k] - q) * (p[k] - q);
+  }
+  return d;
+}
+
+/*
+ * Fitting the output to the input, last in the output optimisation.  The output's vertices lie
+ * on the input surface, so on every curved part its triangles are chords, all on one side of
+ * the surface: the distance between the two is the chords' sagitta, largest at the tips and
+ * ridges.  Here every interior output vertex moves along its normal by a damped least-squares
+ * offset: the input's points (its vertices) are matched to their closest output faces, and a
+ * vertex moves by `gain` times sum(w s) / sum(w^2) over the points matched to its faces (s:
+ * the point's distance to the output, signed by the side of the interpolated vertex normal it
+ * is on, w: the vertex's barycentric weight at the matched point), at most `clamp` times its mean incident edge.  The output then
+ * crosses the input instead of lying on one side of it.  Measured (seed 1; bunny00 -> 2,000
+ * and 5,000, refined_elephant and armadillo -> 2,000): the symmetric Hausdorff distance
+ * 0.916 -> 0.665, 0.601 -> 0.408, 0.955 -> 0.698, 1.292 -> 1.203 % of the diagonal; gains 0.5
+ * and 1, two or three passes, a clamp of half the mean edge: none better on all of them.
+ *
+ * A point is matched by a walk over the output from the output vertex of its Voronoi cell's
+ * sample (`start`, per point): the nearest face of that vertex's star, then across edges while
+ * a neighbour face is nearer.  Unlike a closest-point search this cannot match a point to
+ * another sheet of a thin part.  A move is refused when it turns an incident triangle over or
+ * brings the worst `target_score()` of the vertex's star under the smaller of its start value
+ * and `floor`, and then half and a quarter of the offset are tried; border vertices stay.  Vertices of faces that then intersect another face go
+ * back (the output is checked with PMP::self_intersections, at most 4 rounds).
+ * The matching runs on `threads` threads, the rest in order: the result does not depend on the
+ * number of threads.  Returns the number of vertices moved.
+ */
+template <class PolygonMesh, class OutputVpm, class Kernel>
+std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
+                         const std::vector<typename Kernel::Point_3>& points,
+                         const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& start,
+                         unsigned threads, double gain = 0.7, double clamp = 0.25, double floor = 1.0)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  const face_descriptor null_face = boost::graph_traits<PolygonMesh>::null_face();
+  const vertex_descriptor null_vertex = boost::graph_traits<PolygonMesh>::null_vertex();
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+
+  auto corners = [&](face_descriptor f, double a[3], double b[3], double c[3]) {
+    const halfedge_descriptor h = halfedge(f, out);
+    const Point& pa = get(vpm, source(h, out));
+    const Point& pb = get(vpm, target(h, out));
+    const Point& pc = get(vpm, target(next(h, out), out));
+    for(int k = 0; k < 3; ++k) {
+      a[k] = CGAL::to_double(pa[k]); b[k] = CGAL::to_double(pb[k]); c[k] = CGAL::to_double(pc[k]);
+    }
+  };
+
+  // the vertices' unit normals (the sum of the incident triangles' area vectors)
+  auto vertex_normal = get(CGAL::dynamic_vertex_property_t<Vector>(), out);
+  for(vertex_descriptor v : vertices(out)) {
+    Vector normal(0, 0, 0);
+    if(halfedge(v, out) != boost::graph_traits<PolygonMesh>::null_halfedge())
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        if(CGAL::is_border(h, out)) continue;
+        const Point& a = get(vpm, source(h, out));
+        const Point& b = get(vpm, target(next(h, out), out));
+        normal = normal + cross(Vector(a, get(vpm, v)), Vector(a, b));
+      }
+    const double length = std::sqrt(CGAL::to_double(normal.squared_length()));
+    put(vertex_normal, v, length > 0 ? normal / length : normal);
+  }
+
+  // ---- the match of every point: face, weights, signed distance (independent per point)
+  struct Match { face_descriptor face; double w[3]; double signed_distance; };
+  const std::size_t n = points.size();
+  std::vector<Match> match(n);
+  const long long nn = static_cast<long long>(n);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 256) num_threads((std::max)(1u, threads))
+#else
+  (void)threads;
+#endif
+  for(long long ii = 0; ii < nn; ++ii) {
+    const std::size_t i = std::size_t(ii);
+    Match& m = match[i];
+    m.face = null_face;
+    if(i >= start.size() || start[i] == null_vertex || halfedge(start[i], out) == boost::graph_traits<PolygonMesh>::null_halfedge())
+      continue;
+    const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+    double best = std::numeric_limits<double>::infinity(), a[3], b[3], c[3], w[3];
+    auto consider = [&](face_descriptor f) {
+      if(f == null_face) return false;
+      corners(f, a, b, c);
+      const double d = closest_point_in_triangle(p, a, b, c, w);
+      if(!(d < best)) return false;
+      best = d;
+      m.face = f;
+      std::copy(w, w + 3, m.w);
+      return true;
+    };
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(start[i], out)) consider(face(h, out));
+    for(int step = 0; step < 16 && m.face != null_face; ++step) {
+      const face_descriptor at = m.face;
+      bool moved = false;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(at, out), out))
+        if(consider(face(opposite(h, out), out))) moved = true;
+      if(!moved) break;
+    }
+    if(m.face == null_face) continue;
+    // the distance, signed by the side of the normal interpolated from the corners' normals
+    // at the closest point: whichever face of an edge or a vertex that point is found on, the
+    // same value (the face's own normal can give either sign there, at a sharp fold)
+    corners(m.face, a, b, c);
+    const halfedge_descriptor h = halfedge(m.face, out);
+    const vertex_descriptor corner[3] = {source(h, out), target(h, out), target(next(h, out), out)};
+    double along = 0;
+    for(int k = 0; k < 3; ++k) {
+      const double q = m.w[0] * a[k] + m.w[1] * b[k] + m.w[2] * c[k];
+      double normal = 0;
+      for(int j = 0; j < 3; ++j) normal += m.w[j] * CGAL::to_double(get(vertex_normal, corner[j])[k]);
+      along += (p[k] - q) * normal;
+    }
+    m.signed_distance = along > 0 ? std::sqrt(best) : (along < 0 ? -std::sqrt(best) : 0.);
+  }
+
+  // ---- the offsets, accumulated in point order
+  auto numerator = get(CGAL::dynamic_vertex_property_t<double>(), out);
+  auto denominator = get(CGAL::dynamic_vertex_property_t<double>(), out);
+  for(vertex_descriptor v : vertices(out)) { put(numerator, v, 0.); put(denominator, v, 0.); }
+  for(const Match& m : match) {
+    if(m.face == null_face) continue;
+    const halfedge_descriptor h = halfedge(m.face, out);
+    const vertex_descriptor corner[3] = {source(h, out), target(h, out), target(next(h, out), out)};
+    for(int k = 0; k < 3; ++k) {
+      put(numerator, corner[k], get(numerator, corner[k]) + m.w[k] * m.signed_distance);
+      put(denominator, corner[k], get(denominator, corner[k]) + m.w[k] * m.w[k]);
+    }
+  }
+
+  // ---- the moves, in vertex order, each guarded with the current positions of its star
+  auto worst_score = [&](vertex_descriptor v, const Point& p) {
+    double worst = std::numeric_limits<double>::infinity();
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
+      worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
+    return worst;
+  };
+  std::vector<std::pair<vertex_descriptor, Point> > moved;   // vertex, old position
+  for(vertex_descriptor v : vertices(out)) {
+    const double den = get(denominator, v);
+    if(!(den > 0) || CGAL::is_border(v, out)) continue;
+    const Point old = get(vpm, v);
+    Vector normal(0, 0, 0);
+    double edge_sum = 0;
+    std::size_t degree = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+      const Point& a = get(vpm, source(h, out));
+      const Point& b = get(vpm, target(next(h, out), out));
+      normal = normal + cross(Vector(a, old), Vector(a, b));
+      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
+      ++degree;
+    }
+    const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
+    if(degree == 0 || !(normal_length > 0)) continue;
+    const double limit = clamp * edge_sum / double(degree);
+    const double offset = (std::max)(-limit, (std::min)(limit, gain * get(numerator, v) / den));
+    if(offset == 0) continue;
+    // the offset, or half or a quarter of it when the whole one is refused
+    const double before = worst_score(v, old);
+    bool accepted = false;
+    for(double part = 1; part > 0.2 && !accepted; part *= 0.5) {
+      const Point p = old + (part * offset / normal_length) * normal;
+      bool turns_over = false;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        const Point& a = get(vpm, source(h, out));
+        const Point& b = get(vpm, target(next(h, out), out));
+        if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) { turns_over = true; break; }
+      }
+      if(turns_over || worst_score(v, p) < (std::min)(before, floor)) continue;
+      put(vpm, v, p);
+      accepted = true;
+    }
+    if(!accepted) continue;
+    moved.emplace_back(v, old);
+  }
+
+  // ---- moves that made the output cut through itself go back
+  std::size_t kept = moved.size();
+  for(int round = 0; round < 4 && kept > 0; ++round) {
+    std::vector<std::pair<face_descriptor, face_descriptor> > pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(faces(out), out, std::back_inserter(pairs),
+                                                      CGAL::parameters::vertex_point_map(vpm).geom_traits(Kernel()));
+    if(pairs.empty()) break;
+    auto bad = get(CGAL::dynamic_vertex_property_t<bool>(), out);
+    for(vertex_descriptor v : vertices(out)) put(bad, v, false);
+    for(const auto& fp : pairs)
+      for(face_descriptor f : {fp.first, fp.second})
+        for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, out), out)) put(bad, v, true);
+    std::size_t undone = 0;
+    for(auto& mv : moved) {
+      if(mv.first == null_vertex || !get(bad, mv.first)) continue;
+      put(vpm, mv.first, mv.second);
+      mv.first = null_vertex;
+      ++undone;
+    }
+    kept -= undone;
+    if(undone == 0) break;
+  }
+  return kept;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_FIT_TO_INPUT_H
