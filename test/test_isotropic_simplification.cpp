@@ -359,6 +359,17 @@ TEST(Interface, polyhedron_input_gives_the_surface_mesh_output)
     EXPECT_EQ(num_faces(a), num_faces(b));
     EXPECT_TRUE(sorted_points(a) == sorted_points(b)) << relax << " relaxation steps";
   }
+  // and a Polyhedron_3 output (the output optimisation and the fit to the input on another
+  // mutable face graph) gives the same points
+  Mesh a;
+  Polyhedron c;
+  SMGD::isotropic_simplification(m, a, P::number_of_vertices(100));
+  const auto rc = SMGD::isotropic_simplification(m, c, P::number_of_vertices(100));
+  EXPECT_GT(rc.fitted_vertices, 0u);
+  std::vector<Point> pc;
+  for(auto v : vertices(c)) pc.push_back(v->point());
+  std::sort(pc.begin(), pc.end());
+  EXPECT_TRUE(sorted_points(a) == pc);
 }
 
 TEST(Interface, bad_input_is_refused_with_a_message)
