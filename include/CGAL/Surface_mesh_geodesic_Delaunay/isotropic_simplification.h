@@ -42,6 +42,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -86,7 +87,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// 1-rings of the mesh in the order of the vertex index map, with border edge flags
+// 1-rings of the mesh in the order of the vertex index map, with border edge flags; each ring
+// sorted by neighbour (then border flag, then length)
 template <class TriangleMesh, class VertexIndexMap, class Vpm, class GT>
 Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t nv,
                                 const Vpm& vpm, const GT& gt)
@@ -95,25 +97,32 @@ Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vi
   r.begin.assign(nv + 1, 0);
   r.border_vertex.assign(nv, 0);
   auto sq = gt.compute_squared_distance_3_object();
-  std::vector<std::vector<std::pair<Index, std::pair<char, double> > > > rings(nv);
-  for(auto v : vertices(tm)) {
-    const std::size_t i = std::size_t(get(vim, v));
-    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
-    for(auto h : CGAL::halfedges_around_target(v, tm)) {
-      const bool border = CGAL::is_border_edge(h, tm);
-      if(border) r.border_vertex[i] = 1;
-      const double l = std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, v))));
-      rings[i].emplace_back(Index(get(vim, source(h, tm))), std::make_pair(char(border), l));
-    }
+  // (a CSR filled in place: one vector per vertex cost 20 ms on bunny00, for 37,706 vertices)
+  for(auto h : halfedges(tm)) ++r.begin[std::size_t(get(vim, target(h, tm))) + 1];
+  for(std::size_t i = 0; i < nv; ++i) r.begin[i + 1] += r.begin[i];
+  struct Entry { Index neighbour; char border; double length; };
+  std::vector<Entry> entries(r.begin.back());
+  std::vector<std::size_t> fill(r.begin.begin(), r.begin.end() - 1);
+  for(auto h : halfedges(tm)) {
+    const std::size_t i = std::size_t(get(vim, target(h, tm)));
+    const bool border = CGAL::is_border_edge(h, tm);
+    if(border) r.border_vertex[i] = 1;
+    const double l = std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
+    entries[fill[i]++] = Entry{Index(get(vim, source(h, tm))), char(border), l};
   }
+  r.ring.resize(entries.size());
+  r.border_edge.resize(entries.size());
+  r.length.resize(entries.size());
   for(std::size_t i = 0; i < nv; ++i) {
-    std::sort(rings[i].begin(), rings[i].end());
-    r.begin[i + 1] = r.begin[i] + rings[i].size();
-    for(const auto& e : rings[i]) {
-      r.ring.push_back(e.first);
-      r.border_edge.push_back(e.second.first);
-      r.length.push_back(e.second.second);
-    }
+    const auto first = entries.begin() + std::ptrdiff_t(r.begin[i]), last = entries.begin() + std::ptrdiff_t(r.begin[i + 1]);
+    std::sort(first, last, [](const Entry& a, const Entry& b) {
+      return std::tie(a.neighbour, a.border, a.length) < std::tie(b.neighbour, b.border, b.length);
+    });
+  }
+  for(std::size_t k = 0; k < entries.size(); ++k) {
+    r.ring[k] = entries[k].neighbour;
+    r.border_edge[k] = entries[k].border;
+    r.length[k] = entries[k].length;
   }
   return r;
 }
@@ -358,69 +367,100 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     throw std::invalid_argument("isotropic simplification: the tolerance must be >= 0");
   const bool fit = choose_parameter(get_parameter(np_in, internal_np::fit_to_input), true);
 
-  Triangulation dt(tm_in, np_in);   // checks that the mesh is made of triangles
+  // The triangulation's construction (the engine's intrinsic mesh and the analysis of the
+  // input's combinatorics: 44 ms on bunny00) runs on a second thread beside the vertex rings and
+  // the initial sampling (67 ms), which do not need it.  Its error (a face that is not a
+  // triangle) is the one reported if both fail, as when they ran one after the other.  The
+  // index maps are initialised first, on this thread: for a Polyhedron_3 with ids that writes
+  // the ids, which the two threads then only read.
   const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
-  std::vector<vertex_descriptor> vertex_of(nv);
-  for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
+  (void)CGAL::get_initialized_face_index_map(tm_in, np_in);
+  (void)CGAL::get_initialized_halfedge_index_map(tm_in);
+  std::unique_ptr<Triangulation> triangulation;
+  std::exception_ptr triangulation_failure;
+  auto build_triangulation = [&]() {
+    try { triangulation.reset(new Triangulation(tm_in, np_in)); }   // checks that the mesh is made of triangles
+    catch(...) { triangulation_failure = std::current_exception(); }
+  };
+  std::thread triangulation_builder;
+  if(threads > 1) triangulation_builder = std::thread(build_triangulation);
+  else {
+    build_triangulation();
+    if(triangulation_failure) std::rethrow_exception(triangulation_failure);
+  }
+  auto join_triangulation = [&]() {
+    if(triangulation_builder.joinable()) triangulation_builder.join();
+    if(triangulation_failure) std::rethrow_exception(triangulation_failure);
+  };
   const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm_in));
   const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
-  const internal::Vertex_rings rings = internal::build_vertex_rings(tm_in, vim, nv, vpm, gt);
-
-  // ---- initial samples
-  const auto t_sampling = std::chrono::steady_clock::now();
   std::vector<internal::Index> samples;
-  {
-    std::vector<char> chosen(nv, 0);
-    auto take = [&](std::size_t i) { if(!chosen[i]) { chosen[i] = 1; samples.push_back(internal::Index(i)); } };
-    if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::initial_samples_t>::value) {
-      for(vertex_descriptor v : get_parameter_reference(np_in, internal_np::initial_samples)) {
-        const std::size_t i = std::size_t(get(vim, v));
-        if(i >= nv || vertex_of[i] != v)
-          throw std::invalid_argument("isotropic simplification: an initial sample is not a vertex of the mesh");
-        take(i);
-      }
-      if(samples.empty()) throw std::invalid_argument("isotropic simplification: the set of initial samples is empty");
-    } else {
-      if(wanted < 1 || wanted > nv)
-        throw std::invalid_argument("isotropic simplification: the number of vertices must be in [1, " +
-                                    std::to_string(nv) + "], got " + std::to_string(wanted));
-      // border loops first: vertices about one output edge apart, at least three a loop
-      double area = 0;
-      for(auto f : faces(tm_in)) {
-        const auto h = halfedge(f, tm_in);
-        area += std::sqrt(CGAL::to_double(gt.compute_squared_area_3_object()(
-          get(vpm, source(h, tm_in)), get(vpm, target(h, tm_in)), get(vpm, target(next(h, tm_in), tm_in)))));
-      }
-      const double spacing = std::sqrt(2 * area / (std::sqrt(3.) * double(wanted)));
-      std::vector<double> loop_lengths;
-      const auto loops = internal::border_loops(tm_in, vim, vpm, gt, loop_lengths);
-      for(std::size_t l = 0; l < loops.size() && samples.size() < wanted; ++l) {
-        const std::size_t n = loops[l].size();
-        std::size_t k = std::size_t(std::lround(loop_lengths[l] / (spacing > 0 ? spacing : 1)));
-        k = (std::min)(n, (std::max)(k, std::size_t(3)));
-        for(std::size_t q = 0; q < k && samples.size() < wanted; ++q) take(loops[l][(q * n) / k]);
-      }
-      if(strategy == Sampling_strategy::FARTHEST_POINT) {
-        if(samples.empty()) {   // a first vertex at random (by area)
-          CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
-          for(vertex_descriptor v : internal::gd_random_vertices(tm_in, 1, np_in, rnd)) take(std::size_t(get(vim, v)));
-        }
-        internal::edge_farthest_point_sampling(rings.begin, rings.ring, rings.length, wanted, samples);
-      } else {
-        CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
-        const std::size_t draws = (std::min)(nv, wanted + std::size_t(std::count(rings.border_vertex.begin(),
-                                                                                 rings.border_vertex.end(), 1)));
-        for(vertex_descriptor v : internal::gd_random_vertices(tm_in, draws, np_in, rnd)) {
-          if(samples.size() == wanted) break;
+  internal::Vertex_rings rings;
+  std::vector<vertex_descriptor> vertex_of(nv);
+  try {
+    for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
+    rings = internal::build_vertex_rings(tm_in, vim, nv, vpm, gt);
+
+    // ---- initial samples
+    const auto t_sampling = std::chrono::steady_clock::now();
+    {
+      std::vector<char> chosen(nv, 0);
+      auto take = [&](std::size_t i) { if(!chosen[i]) { chosen[i] = 1; samples.push_back(internal::Index(i)); } };
+      if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::initial_samples_t>::value) {
+        for(vertex_descriptor v : get_parameter_reference(np_in, internal_np::initial_samples)) {
           const std::size_t i = std::size_t(get(vim, v));
-          if(!rings.border_vertex[i]) take(i);
+          if(i >= nv || vertex_of[i] != v)
+            throw std::invalid_argument("isotropic simplification: an initial sample is not a vertex of the mesh");
+          take(i);
+        }
+        if(samples.empty()) throw std::invalid_argument("isotropic simplification: the set of initial samples is empty");
+      } else {
+        if(wanted < 1 || wanted > nv)
+          throw std::invalid_argument("isotropic simplification: the number of vertices must be in [1, " +
+                                      std::to_string(nv) + "], got " + std::to_string(wanted));
+        // border loops first: vertices about one output edge apart, at least three a loop
+        double area = 0;
+        for(auto f : faces(tm_in)) {
+          const auto h = halfedge(f, tm_in);
+          area += std::sqrt(CGAL::to_double(gt.compute_squared_area_3_object()(
+            get(vpm, source(h, tm_in)), get(vpm, target(h, tm_in)), get(vpm, target(next(h, tm_in), tm_in)))));
+        }
+        const double spacing = std::sqrt(2 * area / (std::sqrt(3.) * double(wanted)));
+        std::vector<double> loop_lengths;
+        const auto loops = internal::border_loops(tm_in, vim, vpm, gt, loop_lengths);
+        for(std::size_t l = 0; l < loops.size() && samples.size() < wanted; ++l) {
+          const std::size_t n = loops[l].size();
+          std::size_t k = std::size_t(std::lround(loop_lengths[l] / (spacing > 0 ? spacing : 1)));
+          k = (std::min)(n, (std::max)(k, std::size_t(3)));
+          for(std::size_t q = 0; q < k && samples.size() < wanted; ++q) take(loops[l][(q * n) / k]);
+        }
+        if(strategy == Sampling_strategy::FARTHEST_POINT) {
+          if(samples.empty()) {   // a first vertex at random (by area)
+            CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
+            for(vertex_descriptor v : internal::gd_random_vertices(tm_in, 1, np_in, rnd)) take(std::size_t(get(vim, v)));
+          }
+          internal::edge_farthest_point_sampling(rings.begin, rings.ring, rings.length, wanted, samples);
+        } else {
+          CGAL::Random rnd(choose_parameter(get_parameter(np_in, CGAL::internal_np::random_seed), 0u));
+          const std::size_t draws = (std::min)(nv, wanted + std::size_t(std::count(rings.border_vertex.begin(),
+                                                                                   rings.border_vertex.end(), 1)));
+          for(vertex_descriptor v : internal::gd_random_vertices(tm_in, draws, np_in, rnd)) {
+            if(samples.size() == wanted) break;
+            const std::size_t i = std::size_t(get(vim, v));
+            if(!rings.border_vertex[i]) take(i);
+          }
         }
       }
     }
+    result.seconds_sampling = internal::seconds_since(t_sampling);
+  } catch(...) {
+    join_triangulation();   // (its error first)
+    throw;
   }
+  join_triangulation();
+  Triangulation& dt = *triangulation;
   result.initial_samples = samples.size();
-  result.seconds_sampling = internal::seconds_since(t_sampling);
 
   // ---- evolution
   internal::Evolution_rule rule;
