@@ -212,26 +212,16 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
     const double den = get(denominator, v);
     if(!(den > 0) || CGAL::is_border(v, out)) continue;
     const Point old = get(vpm, v);
-    Vector normal(0, 0, 0);
-    double edge_sum = 0;
-    std::size_t degree = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-      const Point& a = get(vpm, source(h, out));
-      const Point& b = get(vpm, target(next(h, out), out));
-      normal = normal + cross(Vector(a, old), Vector(a, b));
-      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
-      ++degree;
-    }
-    const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
-    if(degree == 0 || !(normal_length > 0)) continue;
-    const double limit = clamp * edge_sum / double(degree);
+    Star_frame<Kernel> frame;
+    if(!star_frame(out, vpm, v, frame)) continue;
+    const double limit = clamp * frame.mean_edge;
     const double offset = (std::max)(-limit, (std::min)(limit, gain * get(numerator, v) / den));
     if(offset == 0) continue;
     // the offset, or half or a quarter of it when the whole one is refused
     const double before = worst_score(v, old);
     bool accepted = false;
     for(double part = 1; part > 0.2 && !accepted; part *= 0.5) {
-      const Point p = old + (part * offset / normal_length) * normal;
+      const Point p = old + (part * offset) * frame.normal;
       bool turns_over = false;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         const Point& a = get(vpm, source(h, out));

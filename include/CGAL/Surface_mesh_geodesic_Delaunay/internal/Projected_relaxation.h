@@ -91,6 +91,44 @@ double target_score(const typename Kernel::Point_3& a, const typename Kernel::Po
   return (std::min)(triangle_quality<Kernel>(a, b, c) / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
 }
 
+// the star of an output vertex, for the local searches and the fit to the input: its unit
+// normal (sum of the incident triangles' area vectors), mean incident edge length, and a
+// tangent basis (the coordinate axis least aligned with the normal, made orthogonal); false
+// when the normal vanishes
+template <class Kernel>
+struct Star_frame { typename Kernel::Vector_3 normal, t1, t2; double mean_edge; };
+
+template <class Kernel, class PolygonMesh, class OutputVpm>
+bool star_frame(const PolygonMesh& out, const OutputVpm& vpm_out,
+                typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, Star_frame<Kernel>& frame)
+{
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  const Point old = get(vpm_out, v);
+  Vector normal(0, 0, 0);
+  double edge_sum = 0;
+  std::size_t degree = 0;
+  for(auto h : CGAL::halfedges_around_target(v, out)) {
+    const Point& a = get(vpm_out, source(h, out));
+    const Point& b = get(vpm_out, target(next(h, out), out));
+    normal = normal + cross(Vector(a, old), Vector(a, b));
+    edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
+    ++degree;
+  }
+  const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
+  if(degree == 0 || !(normal_length > 0)) return false;
+  frame.mean_edge = edge_sum / double(degree);
+  frame.normal = normal / normal_length;
+  const double nx = std::abs(CGAL::to_double(frame.normal.x())), ny = std::abs(CGAL::to_double(frame.normal.y())),
+               nz = std::abs(CGAL::to_double(frame.normal.z()));
+  const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
+  frame.t1 = cross(frame.normal, axis);
+  frame.t1 = frame.t1 / std::sqrt(CGAL::to_double(frame.t1.squared_length()));
+  frame.t2 = cross(frame.normal, frame.t1);
+  return true;
+}
+
 /*
  * Continuous placement of the output vertices, after the evolution: the samples sit on input
  * vertices, so the output's edge lengths cannot be more even than the input's vertex spacing.
@@ -109,6 +147,7 @@ class Projected_relaxation
   typedef CGAL::AABB_tree<Traits> Tree;
   typedef typename Kernel::Point_3 Point;
   typedef typename Kernel::Vector_3 Vector;
+  typedef internal::Star_frame<Kernel> Star_frame;
 
 public:
   Projected_relaxation(const TriangleMesh& tm_in, const InputVpm& vpm_in, double fidelity = 0.1)
@@ -407,40 +446,6 @@ public:
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
 
 private:
-  // the star of an output vertex, for the local searches: its unit normal (sum of the incident
-  // triangles' area vectors), mean incident edge length, and a tangent basis (the coordinate
-  // axis least aligned with the normal, made orthogonal); false when the normal vanishes
-  struct Star_frame { Vector normal, t1, t2; double mean_edge; };
-
-  template <class PolygonMesh, class OutputVpm>
-  static bool star_frame(const PolygonMesh& out, const OutputVpm& vpm_out,
-                         typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, Star_frame& frame)
-  {
-    auto cross = Kernel().construct_cross_product_vector_3_object();
-    const Point old = get(vpm_out, v);
-    Vector normal(0, 0, 0);
-    double edge_sum = 0;
-    std::size_t degree = 0;
-    for(auto h : CGAL::halfedges_around_target(v, out)) {
-      const Point& a = get(vpm_out, source(h, out));
-      const Point& b = get(vpm_out, target(next(h, out), out));
-      normal = normal + cross(Vector(a, old), Vector(a, b));
-      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
-      ++degree;
-    }
-    const double normal_length = std::sqrt(CGAL::to_double(normal.squared_length()));
-    if(degree == 0 || !(normal_length > 0)) return false;
-    frame.mean_edge = edge_sum / double(degree);
-    frame.normal = normal / normal_length;
-    const double nx = std::abs(CGAL::to_double(frame.normal.x())), ny = std::abs(CGAL::to_double(frame.normal.y())),
-                 nz = std::abs(CGAL::to_double(frame.normal.z()));
-    const Vector axis = (nx <= ny && nx <= nz) ? Vector(1, 0, 0) : (ny <= nz ? Vector(0, 1, 0) : Vector(0, 0, 1));
-    frame.t1 = cross(frame.normal, axis);
-    frame.t1 = frame.t1 / std::sqrt(CGAL::to_double(frame.t1.squared_length()));
-    frame.t2 = cross(frame.normal, frame.t1);
-    return true;
-  }
-
   Tree m_tree;
   double m_fidelity;
 };
