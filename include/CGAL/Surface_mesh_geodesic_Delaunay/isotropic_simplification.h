@@ -535,8 +535,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // IMPROVED outputs the iterate of smallest mean deviation whose largest deviation is within 5 %
   // of the run's smallest (see Best_iterate: the moves are local, so an iteration can raise the
   // largest deviation somewhere); PAPER the last one
+  const bool choose_best = mode != Evolution_mode::PAPER;
   internal::Best_iterate best(1.05);
-  if(mode != Evolution_mode::PAPER)
+  if(choose_best)
     best.offer(0, step.max_relative_deviation, step.mean_relative_deviation, samples);
   while(go_on && result.iterations < max_iterations && !(step.max_relative_deviation < tolerance)) {
     const auto t_iteration = std::chrono::steady_clock::now();
@@ -549,13 +550,13 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     ++result.iterations;
     result.moved_samples.push_back(moved);
     result.seconds_per_iteration.push_back(internal::seconds_since(t_iteration));
-    if(mode != Evolution_mode::PAPER)
+    if(choose_best)
       best.offer(result.iterations, step.max_relative_deviation, step.mean_relative_deviation, samples);
     go_on = internal::call_visitor(visitor, result);
   }
   result.cancelled = !go_on;
   result.output_iteration = result.iterations;
-  if(mode != Evolution_mode::PAPER && best.chosen().iteration != result.iterations) {
+  if(choose_best && best.chosen().iteration != result.iterations) {
     result.output_iteration = best.chosen().iteration;
     samples = best.chosen().samples;
     relabel();
