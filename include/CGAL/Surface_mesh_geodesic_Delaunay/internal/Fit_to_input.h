@@ -37,27 +37,29 @@ namespace internal {
  * offset: the input's points (its vertices) are matched to their closest output faces, and a
  * vertex moves by `gain` times sum(w s) / sum(w^2) over the points matched to its faces (s:
  * the point's distance to the output, signed by the side of the interpolated vertex normal it
- * is on, w: the vertex's barycentric weight at the matched point), at most `clamp` times its mean incident edge.  The output then
- * crosses the input instead of lying on one side of it.  Measured (seed 1; bunny00 -> 2,000
- * and 5,000, refined_elephant and armadillo -> 2,000): the symmetric Hausdorff distance
- * 0.916 -> 0.665, 0.601 -> 0.408, 0.955 -> 0.698, 1.292 -> 1.203 % of the diagonal; gains 0.5
- * and 1, two or three passes, a clamp of half the mean edge: none better on all of them.
+ * is on; w: the vertex's barycentric weight at the matched point), at most `clamp` times its
+ * mean incident edge.  The output then crosses the input instead of lying on one side of it.
+ * Measured (seed 1; bunny00 -> 2,000 and 5,000, refined_elephant and armadillo -> 2,000): the
+ * symmetric Hausdorff distance 0.916 -> 0.665, 0.601 -> 0.408, 0.955 -> 0.698, 1.292 -> 1.203 %
+ * of the diagonal; gains 0.5 and 1, two or three passes, a clamp of half the mean edge: none
+ * better on all of them.
  *
  * A point is matched by a walk over the output from the output vertex of its Voronoi cell's
  * sample (`start`, per point): the nearest face of that vertex's star, then across edges while
  * a neighbour face is nearer.  Unlike a closest-point search this cannot match a point to
  * another sheet of a thin part.  A move is refused when it turns an incident triangle over or
  * brings the worst `target_score()` of the vertex's star under the smaller of its start value
- * and `floor`, and then half and a quarter of the offset are tried; border vertices stay.  Vertices of faces that then intersect another face go
- * back (the output is checked with PMP::self_intersections, at most 4 rounds).
- * The matching runs on `threads` threads, the rest in order: the result does not depend on the
- * number of threads.  Returns the number of vertices moved.
+ * and `floor`, and then half and a quarter of the offset are tried; border vertices stay.
+ * Vertices of faces that then intersect another face go back (the output is checked with
+ * PMP::self_intersections, at most 4 rounds).  The matching runs on `threads` threads, the
+ * rest in order: the result does not depend on the number of threads.  Returns the number of
+ * vertices moved.
  */
 template <class PolygonMesh, class OutputVpm, class Kernel>
 std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
                          const std::vector<typename Kernel::Point_3>& points,
                          const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& start,
-                         unsigned threads, double gain = 0.7, double clamp = 0.25, double floor = 1.0)
+                         unsigned threads, double gain = 0.7, double clamp = 0.25, double floor = 1.1)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
