@@ -11,6 +11,14 @@
 #ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_CLOSEST_POINT_IN_TRIANGLE_H
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_CLOSEST_POINT_IN_TRIANGLE_H
 
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+
 namespace CGAL {
 namespace Surface_mesh_geodesic_Delaunay {
 namespace internal {
@@ -53,6 +61,54 @@ inline double closest_point_in_triangle(const double p[3], const double a[3], co
     d += (p[k] - q) * (p[k] - q);
   }
   return d;
+}
+
+// the corners of the triangle f of `g` (positions from `vpm`), as doubles
+template <class Graph, class Vpm>
+void face_corners(const Graph& g, const Vpm& vpm, typename boost::graph_traits<Graph>::face_descriptor f,
+                  double a[3], double b[3], double c[3])
+{
+  const auto h = halfedge(f, g);
+  const auto& pa = get(vpm, source(h, g));
+  const auto& pb = get(vpm, target(h, g));
+  const auto& pc = get(vpm, target(next(h, g), g));
+  for(int k = 0; k < 3; ++k) { a[k] = CGAL::to_double(pa[k]); b[k] = CGAL::to_double(pb[k]); c[k] = CGAL::to_double(pc[k]); }
+}
+
+// A walk over the faces of `g` towards q: from the face `at`, to the neighbour across an edge
+// that is nearest to q while one is strictly nearer, at most `max_steps` times.  `at` becomes
+// the face reached, w the weights of its point nearest to q, a, b, c its corners.  Returns the
+// squared distance from q to that point.
+template <class Graph, class Vpm>
+double walk_to_nearest_face(const Graph& g, const Vpm& vpm, const double q[3],
+                            typename boost::graph_traits<Graph>::face_descriptor& at, double w[3],
+                            double a[3], double b[3], double c[3], int max_steps)
+{
+  typedef typename boost::graph_traits<Graph>::face_descriptor face_descriptor;
+  const face_descriptor null_face = boost::graph_traits<Graph>::null_face();
+  face_corners(g, vpm, at, a, b, c);
+  double best = closest_point_in_triangle(q, a, b, c, w);
+  for(int step = 0; step < max_steps; ++step) {
+    face_descriptor nearer = null_face;
+    double nearer_w[3], nearer_a[3], nearer_b[3], nearer_c[3];
+    for(auto h : CGAL::halfedges_around_face(halfedge(at, g), g)) {
+      const face_descriptor f = face(opposite(h, g), g);
+      if(f == null_face) continue;
+      double fw[3], fa[3], fb[3], fc[3];
+      face_corners(g, vpm, f, fa, fb, fc);
+      const double d = closest_point_in_triangle(q, fa, fb, fc, fw);
+      if(!(d < best)) continue;
+      best = d;
+      nearer = f;
+      std::copy(fw, fw + 3, nearer_w);
+      std::copy(fa, fa + 3, nearer_a); std::copy(fb, fb + 3, nearer_b); std::copy(fc, fc + 3, nearer_c);
+    }
+    if(nearer == null_face) break;
+    at = nearer;
+    std::copy(nearer_w, nearer_w + 3, w);
+    std::copy(nearer_a, nearer_a + 3, a); std::copy(nearer_b, nearer_b + 3, b); std::copy(nearer_c, nearer_c + 3, c);
+  }
+  return best;
 }
 
 } // namespace internal

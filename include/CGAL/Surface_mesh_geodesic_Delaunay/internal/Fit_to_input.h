@@ -70,16 +70,6 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
   const vertex_descriptor null_vertex = boost::graph_traits<PolygonMesh>::null_vertex();
   auto cross = Kernel().construct_cross_product_vector_3_object();
 
-  auto corners = [&](face_descriptor f, double a[3], double b[3], double c[3]) {
-    const halfedge_descriptor h = halfedge(f, out);
-    const Point& pa = get(vpm, source(h, out));
-    const Point& pb = get(vpm, target(h, out));
-    const Point& pc = get(vpm, target(next(h, out), out));
-    for(int k = 0; k < 3; ++k) {
-      a[k] = CGAL::to_double(pa[k]); b[k] = CGAL::to_double(pb[k]); c[k] = CGAL::to_double(pc[k]);
-    }
-  };
-
   // the vertices' unit normals (the sum of the incident triangles' area vectors)
   auto vertex_normal = get(CGAL::dynamic_vertex_property_t<Vector>(), out);
   for(vertex_descriptor v : vertices(out)) {
@@ -112,30 +102,20 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
     if(i >= start.size() || start[i] == null_vertex || halfedge(start[i], out) == boost::graph_traits<PolygonMesh>::null_halfedge())
       continue;
     const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+    // the nearest face of the start's star, then the walk from it
     double best = std::numeric_limits<double>::infinity(), a[3], b[3], c[3], w[3];
-    auto consider = [&](face_descriptor f) {
-      if(f == null_face) return false;
-      corners(f, a, b, c);
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(start[i], out)) {
+      const face_descriptor f = face(h, out);
+      if(f == null_face) continue;
+      face_corners(out, vpm, f, a, b, c);
       const double d = closest_point_in_triangle(p, a, b, c, w);
-      if(!(d < best)) return false;
-      best = d;
-      m.face = f;
-      std::copy(w, w + 3, m.w);
-      return true;
-    };
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(start[i], out)) consider(face(h, out));
-    for(int step = 0; step < 16 && m.face != null_face; ++step) {
-      const face_descriptor at = m.face;
-      bool moved = false;
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(at, out), out))
-        if(consider(face(opposite(h, out), out))) moved = true;
-      if(!moved) break;
+      if(d < best) { best = d; m.face = f; }
     }
     if(m.face == null_face) continue;
+    best = walk_to_nearest_face(out, vpm, p, m.face, m.w, a, b, c, 16);
     // the distance, signed by the side of the normal interpolated from the corners' normals
     // at the closest point: whichever face of an edge or a vertex that point is found on, the
     // same value (the face's own normal can give either sign there, at a sharp fold)
-    corners(m.face, a, b, c);
     const halfedge_descriptor h = halfedge(m.face, out);
     const vertex_descriptor corner[3] = {source(h, out), target(h, out), target(next(h, out), out)};
     double along = 0;

@@ -476,33 +476,8 @@ private:
   Point closest_point_near(const Point& p, input_face& at) const
   {
     const double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    double a[3], b[3], c[3];
-    auto distance = [&](input_face f, double w[3]) {
-      const auto h = halfedge(f, m_tm);
-      const Point& pa = get(m_vpm, source(h, m_tm));
-      const Point& pb = get(m_vpm, target(h, m_tm));
-      const Point& pc = get(m_vpm, target(next(h, m_tm), m_tm));
-      for(int k = 0; k < 3; ++k) { a[k] = CGAL::to_double(pa[k]); b[k] = CGAL::to_double(pb[k]); c[k] = CGAL::to_double(pc[k]); }
-      return closest_point_in_triangle(q, a, b, c, w);
-    };
-    double w[3];
-    double best = distance(at, w);
-    for(int step = 0; step < 256; ++step) {
-      input_face nearer = boost::graph_traits<TriangleMesh>::null_face();
-      double nearer_distance = best, nearer_w[3];
-      for(auto h : CGAL::halfedges_around_face(halfedge(at, m_tm), m_tm)) {
-        const input_face g = face(opposite(h, m_tm), m_tm);
-        if(g == boost::graph_traits<TriangleMesh>::null_face()) continue;
-        double gw[3];
-        const double d = distance(g, gw);
-        if(d < nearer_distance) { nearer_distance = d; nearer = g; std::copy(gw, gw + 3, nearer_w); }
-      }
-      if(nearer == boost::graph_traits<TriangleMesh>::null_face()) break;
-      at = nearer;
-      best = nearer_distance;
-      std::copy(nearer_w, nearer_w + 3, w);
-    }
-    distance(at, w);   // (the corners of `at` into a, b, c)
+    double w[3], a[3], b[3], c[3];
+    walk_to_nearest_face(m_tm, m_vpm, q, at, w, a, b, c, 256);
     return Point(w[0] * a[0] + w[1] * b[0] + w[2] * c[0], w[0] * a[1] + w[1] * b[1] + w[2] * c[1],
                  w[0] * a[2] + w[1] * b[2] + w[2] * c[2]);
   }
