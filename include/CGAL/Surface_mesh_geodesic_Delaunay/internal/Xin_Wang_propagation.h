@@ -63,11 +63,15 @@ class alignas(64) Xin_Wang_propagation
     double sigma;    // distance at the (pseudo-)source
     Index halfedge;  // the window propagates into face(halfedge)
     Index label;     // index of the original source
-    Index parent;    // parent window, or null_index when emitted by a (pseudo-)source
-    Index origin;    // pseudo-source vertex when parent == null_index (null for a face source)
+    Index from;      // the parent window, or the pseudo-source vertex | vertex_bit, or null_index (a face source)
     Index next;      // next pending window on the same halfedge (EDGE_BATCHED), or no_window
+    // EDGE_BATCHED, for the first window of a halfedge's pending list (the newest): the
+    // smallest key of the list, i.e. of the halfedge's live event (kept here, not in the
+    // halfedge state: 4 bytes less on every halfedge)
+    float batch_key;
     bool may_hold_source; // the cone from the image to the interval may contain a face source
   };
+  static_assert(sizeof(Window) == 64, "a window should stay one cache line");
 
   // A queued window, halfedge batch or vertex.  The key is a float rounded
   // down from the distance: a lower bound, which is all the order, the stop
@@ -346,7 +350,6 @@ private:
           Halfedge_state& hs = m_hstate[h];
           for(Index id = hs.pending_head(); id != no_window; id = m_windows[id].next) release(id);
           hs.set_pending_head(no_window);
-          hs.pending_key = std::numeric_limits<float>::infinity();
         });
         m_queue = decltype(m_queue)();
         m_buckets.clear();
@@ -896,7 +899,7 @@ private:
       const double Lg = m_mesh.length(g);
       double ex, ey;
       m_mesh.apex_frame(e, ex, ey);
-      Window w{0., Lg, Lg - ex, -ey, d, g, label, null_index, v, null_index,
+      Window w{0., Lg, Lg - ex, -ey, d, g, label, v | vertex_bit, no_window, 0.f,
                face_holds_source(Intrinsic_mesh::face(h), null_index)};
       offer(w);
     }
@@ -950,7 +953,7 @@ private:
       double hx, hy;
       face_point_in_frame(f, wt, h, hx, hy);
       const double Lg = m_mesh.length(g);
-      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, null_index, null_index,
+      Window w{0., Lg, Lg - hx, -hy, 0., g, label, null_index, no_window, 0.f,
                face_holds_source(f, label)};
       offer(w);
     }
@@ -995,10 +998,14 @@ private:
     const Index id = allocate(w);
     touch_halfedge(h);
     Halfedge_state& hs = m_hstate[h];
-    m_windows[id].next = hs.pending_head();
-    hs.set_pending_head(id);
+    const Index head = hs.pending_head();
+    const float batch = head == no_window ? std::numeric_limits<float>::infinity() : m_windows[head].batch_key;
     const float lower = key_of(key);
-    if(lower < hs.pending_key) { hs.pending_key = lower; push(lower, h); }
+    Window& added = m_windows[id];
+    added.next = head;
+    added.batch_key = std::min(lower, batch);
+    hs.set_pending_head(id);
+    if(lower < batch) push(lower, h);
   }
 
   void process_vertex(Index v)
@@ -1067,11 +1074,11 @@ private:
   void process_halfedge(Index h, float key)
   {
     Halfedge_state& hs = m_hstate[h];
-    if(key != hs.pending_key || hs.pending_head() == no_window) return;  // stale
+    const Index head = hs.pending_head();
+    if(head == no_window || key != m_windows[head].batch_key) return;  // stale
     m_batch.clear();
-    for(Index id = hs.pending_head(); id != no_window; id = m_windows[id].next) m_batch.push_back(id);
+    for(Index id = head; id != no_window; id = m_windows[id].next) m_batch.push_back(id);
     hs.set_pending_head(no_window);
-    hs.pending_key = std::numeric_limits<float>::infinity();
 
     // vertex filters with the current bounds (what they read about the face
     // ahead and the face behind, once for the batch)
@@ -1172,7 +1179,7 @@ private:
     else { b0 = (w.b0 > xs) ? hit(w.b0) : 0.; b1 = hit(w.b1); }
     b0 = std::max(0., std::min(Lg, b0));
     b1 = std::max(0., std::min(Lg, b1));
-    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, null_index, null_index,
+    Window c{b0, b1, sX, sY, w.sigma, g, w.label, id, no_window, 0.f,
              w.may_hold_source || face_holds_source(Intrinsic_mesh::face(w.halfedge), null_index)};
     // g runs from target(e) to source(e)
     offer(c, Lg, m_mesh.target(e), m_mesh.source(e));
@@ -1328,12 +1335,13 @@ private:
       double x = den > 0 ? win.sx + (qx - win.sx) * (-win.sy) / den : win.sx;
       x = std::max(0., std::min(L, x));
       // crossing point on the edge, reported on the halfedge across (the parent's side)
-      if(win.parent == null_index) {
+      if(win.from == null_index || (win.from & vertex_bit)) {  // emitted by a (pseudo-)source
         if(win.sy < 0 || (x > 0 && x < L)) // skip when the crossing is the source itself
           path.push_back(Surface_point{Surface_point::EDGE, h, L > 0 ? x / L : 0.});
-        if(win.origin != null_index) {
-          path.push_back(Surface_point{Surface_point::VERTEX, win.origin});
-          follow_vertex(win.origin, path);
+        if(win.from != null_index) {
+          const Index origin = win.from & ~vertex_bit;
+          path.push_back(Surface_point{Surface_point::VERTEX, origin});
+          follow_vertex(origin, path);
         } else {
           // a face source: the one whose image this is
           const Face_source* fs = nullptr;
@@ -1345,14 +1353,14 @@ private:
       path.push_back(Surface_point{Surface_point::EDGE, h, L > 0 ? x / L : 0.});
       // the point (x,0) of h is the point (L-x, 0) of the opposite halfedge, an edge of the parent's face
       const Index g = m_mesh.opposite(h);
-      const Window& par = m_windows[win.parent];
+      const Window& par = m_windows[win.from];
       const Index f = Intrinsic_mesh::face(g);
       double wt[3] = {0, 0, 0};
       const int j = int(g - 3 * f);
       const double t = L > 0 ? (L - x) / L : 0.;  // from source(g)
       wt[j] = 1 - t; wt[(j + 1) % 3] = t;
       face_point_in_frame(f, wt, par.halfedge, qx, qy);
-      id = win.parent;
+      id = win.from;
     }
   }
 
@@ -1413,26 +1421,25 @@ private:
   std::vector<double> m_dist;
   std::vector<Index> m_label;
   std::vector<Index> m_touched_vertices;
-  // Everything the propagation keeps per halfedge, in 16 bytes (with many
+  // Everything the propagation keeps per halfedge, in 12 bytes (with many
   // sources every halfedge's state is live: it is most of a run's memory).
   // The floats are bounds, never answers: the apex distance is rounded up,
-  // the pending key down (a lower bound of the batch's keys, what the queue
-  // needs), and a crossing within the rounding of the recorded one decides
-  // nothing (see one_split()); all in units of m_unit (see key_of()).
+  // and a crossing within the rounding of the recorded one decides nothing
+  // (see one_split()); both in units of m_unit (see key_of()).  The smallest
+  // key of the pending windows is in the first of them (Window::batch_key).
   // Distances come from the windows, in double.
   struct Halfedge_state
   {
     float apex_dist = std::numeric_limits<float>::infinity(); // best distance seen at the apex of the face ahead ...
     float apex_x = 0;        // ... and where its ray crossed the edge (one angle, one split)
-    float pending_key = std::numeric_limits<float>::infinity(); // smallest key of the windows waiting on it (EDGE_BATCHED)
-    Index pending = no_window; // those windows (linked through Window::next), | touched_bit once touched
+    Index pending = no_window; // the windows waiting on it (EDGE_BATCHED) (linked through Window::next), | touched_bit once touched
     Index pending_head() const { return pending & ~touched_bit; }
     void set_pending_head(Index id) { pending = (pending & touched_bit) | id; }
     bool touched() const { return (pending & touched_bit) != 0; }
   };
   static constexpr Index touched_bit = Index(1) << 31;
   static constexpr Index no_window = touched_bit - 1;  // window ids are below it
-  static_assert(sizeof(Halfedge_state) == 16, "the halfedge state should stay 16 bytes");
+  static_assert(sizeof(Halfedge_state) == 12, "the halfedge state should stay 12 bytes");
   std::vector<Halfedge_state> m_hstate;
   std::vector<Index> m_touched_halfedges;   // unless m_all_touched
   bool m_all_touched = false;
