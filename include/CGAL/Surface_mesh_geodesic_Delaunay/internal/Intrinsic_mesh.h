@@ -8,6 +8,8 @@
 #ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_INTRINSIC_MESH_H
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_INTRINSIC_MESH_H
 
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Prefaulted_array.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -85,8 +87,8 @@ public:
       throw std::length_error("Intrinsic_mesh::build: mesh too large for 32-bit indices");
     m_nv = number_of_vertices;
     m_checked_topology = checked_topology;
-    m_he.assign(3 * number_of_faces, Halfedge_record());
-    m_out_begin.assign(m_nv + 1, 0);  // outgoing halfedges per vertex, counted as sources are set
+    assign_prefaulted(m_he, 3 * number_of_faces, Halfedge_record());
+    assign_prefaulted(m_out_begin, m_nv + 1, Index(0));  // outgoing halfedges per vertex, counted as sources are set
     if(checked_topology) std::vector<char>().swap(m_length_set);
     else m_length_set.assign(3 * number_of_faces, 0);
   }
@@ -247,15 +249,17 @@ private:
   void compute_face_and_vertex_data()
   {
     const std::size_t nh = m_he.size(), nf = nh / 3;
-    m_degenerate_face.assign(nf, 0);
-    m_vflags.assign(m_nv, 0);
-    std::vector<Angle_accumulator> angles(m_nv);
+    assign_prefaulted(m_degenerate_face, nf, char(0));
+    assign_prefaulted(m_vflags, m_nv, (unsigned char)(0));
+    std::vector<Angle_accumulator> angles;
+    assign_prefaulted(angles, m_nv, Angle_accumulator());
     // vertex stars (CSR of the outgoing halfedges, each vertex's in increasing order), filled
     // in the face loop from the counts: m_out_begin[v] runs from v's begin to its end there
     {
       Index acc = 0;
       for(std::size_t v = 0; v <= m_nv; ++v) { const Index c = m_out_begin[v]; m_out_begin[v] = acc; acc += c; }
     }
+    if(m_out.capacity() < nh) { std::vector<Index>().swap(m_out); m_out.reserve(nh); prefault_for_writing(m_out.data(), nh * sizeof(Index)); }
     m_out.resize(nh);
     double sum = 0;
     for(std::size_t f = 0; f < nf; ++f) {

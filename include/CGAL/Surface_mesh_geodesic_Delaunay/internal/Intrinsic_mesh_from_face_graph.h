@@ -42,7 +42,7 @@ void build_intrinsic_mesh(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexM
   out.start_build(nv, nf, true);
   // first pass: the corners, and where each halfedge of `tm` went
   std::vector<Index>& position = out.build_scratch();
-  position.assign(nh, null_index);
+  assign_prefaulted(position, nh, null_index);
   for(auto f : faces(tm)) {
     const std::size_t fi = get(fim, f);
     if(fi >= nf) throw std::invalid_argument("face index map is not in [0, num_faces)");

@@ -17,6 +17,7 @@
 // "one angle, one split" and the vertex-distance filter prune the rest.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Prefaulted_array.h>
 
 #include <algorithm>
 #include <array>
@@ -96,8 +97,9 @@ class alignas(64) Xin_Wang_propagation
   {
     static constexpr unsigned shift = 12;
     static constexpr std::size_t block = std::size_t(1) << shift;
+    static constexpr std::size_t step = 1024;  // windows prefaulted at a time
     std::vector<std::unique_ptr<Window[]> > m_blocks;
-    std::size_t m_size = 0;
+    std::size_t m_size = 0, m_prefaulted = 0;  // (blocks are kept: what was prefaulted stays mapped)
   public:
     Window& operator[](Index i) { return m_blocks[i >> shift][i & (block - 1)]; }
     const Window& operator[](Index i) const { return m_blocks[i >> shift][i & (block - 1)]; }
@@ -106,6 +108,13 @@ class alignas(64) Xin_Wang_propagation
     void push_back(const Window& w)
     {
       if(m_size == m_blocks.size() * block) m_blocks.emplace_back(new Window[block]);
+      // a fresh block is mapped 64 KB ahead of use (not at once: the last block is seldom full)
+      if(m_size >= m_prefaulted) {
+        Window* b = m_blocks[m_size >> shift].get();
+        const std::size_t in = m_size & (block - 1), n = std::min(block - in, step);
+        prefault_for_writing(b + in, n * sizeof(Window));
+        m_prefaulted = m_size + n;
+      }
       (*this)[Index(m_size)] = w;
       ++m_size;
     }
@@ -134,11 +143,11 @@ public:
   };
 
   explicit Xin_Wang_propagation(const Intrinsic_mesh& mesh)
-    : m_mesh(mesh),
-      m_dist(mesh.number_of_vertices(), infinity),
-      m_label(mesh.number_of_vertices(), null_index),
-      m_hstate(mesh.number_of_halfedges())
+    : m_mesh(mesh)
   {
+    assign_prefaulted(m_dist, mesh.number_of_vertices(), infinity);
+    assign_prefaulted(m_label, mesh.number_of_vertices(), null_index);
+    assign_prefaulted(m_hstate, mesh.number_of_halfedges(), Halfedge_state());
     int exponent = 0;
     const double mean = mesh.mean_edge_length();
     if(mean > 0 && std::isfinite(mean)) std::frexp(mean, &exponent);
