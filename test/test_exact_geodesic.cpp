@@ -16,6 +16,7 @@
 #include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Prefaulted_array.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -33,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -258,6 +260,32 @@ INSTANTIATE_TEST_SUITE_P(real_meshes, Against_SMSP, ::testing::ValuesIn(oracle_c
                            std::replace(s.begin(), s.end(), '-', '_');
                            return s;
                          });
+
+// The arrays of a run are mapped ahead of their writes (madvise MADV_POPULATE_WRITE on Linux): a
+// hint that must leave what memory holds as it is, whatever the range's alignment and size.
+TEST(Prefaulted_arrays, mapping_ahead_keeps_the_contents)
+{
+  namespace I = SMGD::internal;
+  for(std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(8191), std::size_t(8192), std::size_t(100003)}) {
+    std::vector<double> v;
+    I::assign_prefaulted(v, n, 2.5);
+    ASSERT_EQ(v.size(), n);
+    for(double x : v) ASSERT_EQ(x, 2.5);
+    // a smaller assignment reuses the storage, a larger one allocates again
+    I::assign_prefaulted(v, n / 2, -1.);
+    ASSERT_EQ(v.size(), n / 2);
+    for(double x : v) ASSERT_EQ(x, -1.);
+    I::assign_prefaulted(v, 2 * n + 1, 7.);
+    ASSERT_EQ(v.size(), 2 * n + 1);
+    for(double x : v) ASSERT_EQ(x, 7.);
+  }
+  // written memory, mapped again from an unaligned address: the values stay
+  std::vector<std::uint32_t> w(300000);
+  for(std::size_t i = 0; i < w.size(); ++i) w[i] = std::uint32_t(i * 2654435761u);
+  I::prefault_for_writing(w.data() + 3, (w.size() - 5) * sizeof(std::uint32_t));
+  I::prefault_for_writing(nullptr, 1 << 20);
+  for(std::size_t i = 0; i < w.size(); ++i) ASSERT_EQ(w[i], std::uint32_t(i * 2654435761u)) << i;
+}
 
 // ------------------------------------------------------------------ oracle-free
 
