@@ -305,6 +305,48 @@ TEST(Exact_geodesics, every_vertex_of_a_connected_mesh_is_reached)
   }
 }
 
+// Two fans meeting at one vertex (a bow tie: two triangles sharing only vertex 0, and the same
+// with a second fan of two triangles): vertex stars are walked around each vertex, with a list
+// for such vertices, and a path from one fan to the other passes through the shared vertex.
+TEST(Exact_geodesics, paths_cross_a_vertex_shared_by_two_fans)
+{
+  Mesh m;
+  const double h = std::sqrt(3.) / 2;
+  const Mesh::Vertex_index v0 = m.add_vertex(Point(0, 0, 0)), v1 = m.add_vertex(Point(1, 0, 0)),
+                           v2 = m.add_vertex(Point(0.5, h, 0)), v3 = m.add_vertex(Point(-1, 0, 0)),
+                           v4 = m.add_vertex(Point(-0.5, -h, 0)), v5 = m.add_vertex(Point(0.5, -h, 0.3));
+  ASSERT_NE(m.add_face(v0, v1, v2), Mesh::null_face());
+  ASSERT_NE(m.add_face(v0, v3, v4), Mesh::null_face());
+  std::vector<double> d(num_vertices(m));
+  SMGD::exact_geodesic_distances(m, CGAL::make_property_map(d), v1);
+  EXPECT_NEAR(d[v0], 1., 1e-15);
+  EXPECT_NEAR(d[v2], 1., 1e-15);
+  EXPECT_NEAR(d[v3], 2., 1e-15);   // through v0
+  EXPECT_NEAR(d[v4], 2., 1e-15);
+  EXPECT_TRUE(std::isinf(d[v5]));  // no face
+  // the second fan grows to two triangles (v0 then has fans of 1 and 2 faces)
+  ASSERT_NE(m.add_face(v0, v4, v5), Mesh::null_face());
+  std::vector<double> e(num_vertices(m));
+  SMGD::exact_geodesic_distances(m, CGAL::make_property_map(e), v2);
+  const double d05 = std::sqrt(CGAL::squared_distance(m.point(v0), m.point(v5)));
+  EXPECT_NEAR(e[v0], 1., 1e-15);
+  EXPECT_NEAR(e[v3], 2., 1e-15);
+  EXPECT_NEAR(e[v5], 1. + d05, 1e-15);
+  // the same through the array interface, the fans given in another order
+  SMGD::internal::Intrinsic_mesh im;
+  const std::vector<std::array<SMGD::internal::Index, 3> > corners = {{0, 3, 4}, {0, 1, 2}};
+  const SMGD::internal::Index no = SMGD::internal::null_index;
+  im.build(5, corners, std::vector<SMGD::internal::Index>(6, no), std::vector<double>(6, 1.));
+  SMGD::internal::Xin_Wang_propagation engine(im);
+  engine.add_vertex_source(1, 0);
+  engine.propagate();
+  EXPECT_NEAR(engine.distance(0), 1., 1e-15);
+  EXPECT_NEAR(engine.distance(3), 2., 1e-15);
+  EXPECT_NEAR(engine.distance(4), 2., 1e-15);
+  EXPECT_TRUE(im.is_saddle(0));
+  EXPECT_FALSE(im.is_saddle(3));
+}
+
 TEST(Exact_geodesics, flat_domain_gives_euclidean_distances)
 {
   const Mesh m = smgd_support::flat_jittered_grid<Point>(30, 3);

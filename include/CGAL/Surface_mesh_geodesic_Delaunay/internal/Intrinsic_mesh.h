@@ -43,7 +43,8 @@ public:
   enum Vertex_flag : unsigned char {
     BORDER = 1,   // incident to a border edge
     SADDLE = 2,   // shortest paths may bend here (angle sum > 2 pi, reflex border, degenerate)
-    ISOLATED = 4  // no incident face
+    ISOLATED = 4, // no incident face
+    MULTI_FAN = 8 // its faces form several fans: its star is a list (see for_each_outgoing())
   };
 
   Intrinsic_mesh() = default;
@@ -88,20 +89,19 @@ public:
     m_nv = number_of_vertices;
     m_checked_topology = checked_topology;
     assign_prefaulted(m_he, 3 * number_of_faces, Halfedge_record());
-    assign_prefaulted(m_out_begin, m_nv + 1, Index(0));  // outgoing halfedges per vertex, counted as sources are set
+    assign_prefaulted(m_first_out, m_nv, null_index);
     if(checked_topology) std::vector<char>().swap(m_length_set);
     else m_length_set.assign(3 * number_of_faces, 0);
   }
-  /// Scratch memory for a builder, between `start_build()` and `finish_build()` (which
-  /// overwrites it): the storage of the vertex stars.  A large temporary freed before the
-  /// propagation allocates would raise glibc's dynamic mmap threshold, and the propagation's
-  /// blocks would then come from the heap and stay resident (measured with a separate
-  /// temporary: +0.7 MB and +15 ms for 2,000 sources on bunny00).
-  std::vector<Index>& build_scratch() { return m_out; }
+  /// Scratch memory for a builder, between `start_build()` and `finish_build()`, which gives
+  /// its pages back but keeps the block: a large temporary freed before the propagation
+  /// allocates would raise glibc's dynamic mmap threshold, and the propagation's blocks would
+  /// then come from the heap and stay resident (measured with a freed temporary: +0.7 MB and
+  /// +15 ms for 2,000 sources on bunny00).
+  std::vector<Index>& build_scratch() { return m_scratch; }
   void set_source(Index h, Index v)
   {
     m_he[h].source = v;
-    if(m_checked_topology) ++m_out_begin[v];  // (checked by finish_build() otherwise)
   }
   void set_opposite(Index h, Index o) { m_he[h].opposite = o; }
   void set_length(Index h, double l)
@@ -116,7 +116,6 @@ public:
     for(std::size_t h = 0; h < nh && !m_checked_topology; ++h) {
       if(m_he[h].source >= m_nv)
         throw std::invalid_argument("Intrinsic_mesh::build: vertex index out of range");
-      ++m_out_begin[m_he[h].source];
       const Index o = m_he[h].opposite;
       if(o != null_index && (o >= nh || m_he[o].opposite != Index(h)))
         throw std::invalid_argument("Intrinsic_mesh::build: inconsistent opposite halfedges");
@@ -129,6 +128,7 @@ public:
     }
     std::vector<char>().swap(m_length_set);
     compute_face_and_vertex_data();
+    release_pages(m_scratch.data(), m_scratch.capacity() * sizeof(Index));
   }
 
   std::size_t number_of_vertices() const { return m_nv; }
@@ -167,19 +167,32 @@ public:
   double angle_sum(Index v) const
   {
     double sum = 0;
-    for(const Index* it = outgoing_begin(v); it != outgoing_end(v); ++it) {
-      const Index h = *it;
+    for_each_outgoing(v, [&](Index h) {
       sum += corner_angle(m_he[next(h)].length, m_he[h].length, m_he[prev(h)].length);
-    }
+    });
     return sum;
   }
   bool is_border(Index v) const { return (m_vflags[v] & BORDER) != 0; }
   bool is_saddle(Index v) const { return (m_vflags[v] & SADDLE) != 0; }
   bool is_isolated(Index v) const { return (m_vflags[v] & ISOLATED) != 0; }
 
-  /// halfedges whose source is `v`
-  const Index* outgoing_begin(Index v) const { return m_out.data() + m_out_begin[v]; }
-  const Index* outgoing_end(Index v) const { return m_out.data() + m_out_begin[v + 1]; }
+  /// calls `f(h)` for every halfedge `h` whose source is `v`: around `v` by `opposite(prev(h))`
+  /// from its first one, no list kept (4 bytes a halfedge less), unless `v` has several fans
+  template <class F>
+  void for_each_outgoing(Index v, F&& f) const
+  {
+    const Index first = m_first_out[v];
+    if(first == null_index) return;
+    if(m_vflags[v] & MULTI_FAN) {
+      for(Index k = m_fan_begin[first]; k < m_fan_begin[first + 1]; ++k) f(m_fan_out[k]);
+      return;
+    }
+    Index h = first;
+    do {
+      f(h);
+      h = m_he[prev(h)].opposite;
+    } while(h != null_index && h != first);
+  }
 
   /// hint to the processor that the records of `h`'s face will be read soon
   /// (always inlined: GCC drops calls to a function that only prefetches)
@@ -246,6 +259,44 @@ private:
     }
   };
 
+  // Each vertex's walk from its first outgoing halfedge; a halfedge no walk reaches belongs to
+  // a vertex with several fans (faces around it that do not share edges, or two openings on
+  // the border), whose stars are kept as lists.
+  void build_fans()
+  {
+    const std::size_t nh = m_he.size();
+    std::vector<std::uint64_t> reached((nh + 63) / 64, 0);
+    auto is_reached = [&](Index h) { return (reached[h >> 6] >> (h & 63)) & 1u; };
+    for(std::size_t v = 0; v < m_nv; ++v) {
+      const Index first = m_first_out[v];
+      if(first == null_index) continue;
+      Index h = first;
+      do {
+        reached[h >> 6] |= std::uint64_t(1) << (h & 63);
+        h = m_he[prev(h)].opposite;
+      } while(h != null_index && !is_reached(h));
+    }
+    // (a path from one fan to another passes through the vertex: it is a saddle)
+    for(std::size_t h = 0; h < nh; ++h)
+      if(!is_reached(Index(h))) m_vflags[m_he[h].source] |= MULTI_FAN | SADDLE;
+    m_fan_begin.assign(1, 0);
+    m_fan_out.clear();
+    for(std::size_t v = 0; v < m_nv; ++v)
+      if(m_vflags[v] & MULTI_FAN) { m_first_out[v] = Index(m_fan_begin.size() - 1); m_fan_begin.push_back(0); }
+    if(m_fan_begin.size() == 1) return;
+    for(std::size_t h = 0; h < nh; ++h) {
+      const Index v = m_he[h].source;
+      if(m_vflags[v] & MULTI_FAN) ++m_fan_begin[m_first_out[v] + 1];
+    }
+    for(std::size_t k = 1; k < m_fan_begin.size(); ++k) m_fan_begin[k] += m_fan_begin[k - 1];
+    m_fan_out.resize(m_fan_begin.back());
+    std::vector<Index> fill(m_fan_begin.begin(), m_fan_begin.end() - 1);
+    for(std::size_t h = 0; h < nh; ++h) {
+      const Index v = m_he[h].source;
+      if(m_vflags[v] & MULTI_FAN) m_fan_out[fill[m_first_out[v]]++] = Index(h);
+    }
+  }
+
   void compute_face_and_vertex_data()
   {
     const std::size_t nh = m_he.size(), nf = nh / 3;
@@ -253,14 +304,6 @@ private:
     assign_prefaulted(m_vflags, m_nv, (unsigned char)(0));
     std::vector<Angle_accumulator> angles;
     assign_prefaulted(angles, m_nv, Angle_accumulator());
-    // vertex stars (CSR of the outgoing halfedges, each vertex's in increasing order), filled
-    // in the face loop from the counts: m_out_begin[v] runs from v's begin to its end there
-    {
-      Index acc = 0;
-      for(std::size_t v = 0; v <= m_nv; ++v) { const Index c = m_out_begin[v]; m_out_begin[v] = acc; acc += c; }
-    }
-    if(m_out.capacity() < nh) { std::vector<Index>().swap(m_out); m_out.reserve(nh); prefault_for_writing(m_out.data(), nh * sizeof(Index)); }
-    m_out.resize(nh);
     double sum = 0;
     for(std::size_t f = 0; f < nf; ++f) {
       Halfedge_record* r = &m_he[3 * f];
@@ -270,7 +313,9 @@ private:
           throw std::invalid_argument("Intrinsic_mesh::build: a halfedge has no source (face index map not one-to-one?)");
         if(!(l[i] >= 0) || !std::isfinite(l[i]))
           throw std::invalid_argument("Intrinsic_mesh::build: edge length is negative, infinite or NaN");
-        m_out[m_out_begin[r[i].source]++] = Index(3 * f + i);
+        // a first outgoing halfedge: one on the border if there is one (a fan open on a
+        // border starts there)
+        if(r[i].opposite == null_index || m_first_out[r[i].source] == null_index) m_first_out[r[i].source] = Index(3 * f + i);
       }
       sum += l[0]; sum += l[1]; sum += l[2];
       // Degenerate when an edge is negligible against the longest one or the
@@ -306,8 +351,7 @@ private:
     }
     m_mean_length = nh ? sum / double(nh) : 0.;
 
-    for(std::size_t v = m_nv; v > 0; --v) m_out_begin[v] = m_out_begin[v - 1];  // ends -> begins
-    m_out_begin[0] = 0;
+    build_fans();
 
     // An interior vertex of (almost) no total angle is a cone so sharp that a
     // window passing it winds around it about pi / angle times, each turn one
@@ -317,9 +361,9 @@ private:
     // spike is narrower than 1e-5 rad, a defect rather than a shape.
     bool sharp_cone = false;
     for(std::size_t v = 0; v < m_nv; ++v)
-      if(!(m_vflags[v] & BORDER) && m_out_begin[v] != m_out_begin[v + 1] && angles[v].below(1e-4)) {
+      if(!(m_vflags[v] & BORDER) && m_first_out[v] != null_index && angles[v].below(1e-4)) {
         sharp_cone = true;
-        for(Index k = m_out_begin[v]; k < m_out_begin[v + 1]; ++k) m_degenerate_face[face(m_out[k])] = 1;
+        for_each_outgoing(Index(v), [&](Index h) { m_degenerate_face[face(h)] = 1; });
       }
     if(sharp_cone)
       for(std::size_t f = 0; f < nf; ++f)
@@ -327,7 +371,7 @@ private:
           for(int i = 0; i < 3; ++i) m_vflags[m_he[3 * f + i].source] |= SADDLE;
 
     for(std::size_t v = 0; v < m_nv; ++v) {
-      if(m_out_begin[v] == m_out_begin[v + 1]) { m_vflags[v] |= ISOLATED; continue; }
+      if(m_first_out[v] == null_index) { m_vflags[v] |= ISOLATED; continue; }
       // A shortest path can pass through a vertex only where the total angle on
       // at least one side exceeds pi: interior vertices with angle sum above
       // 2 pi, border vertices above pi.  Flat vertices (2 pi up to rounding) are
@@ -351,7 +395,9 @@ private:
   std::vector<char> m_degenerate_face;
   std::vector<unsigned char> m_vflags;
   std::vector<char> m_length_set;   // while building
-  std::vector<Index> m_out_begin, m_out;
+  std::vector<Index> m_first_out;              // per vertex, or its slot in m_fan_begin (MULTI_FAN)
+  std::vector<Index> m_fan_begin, m_fan_out;   // the stars of the MULTI_FAN vertices
+  std::vector<Index> m_scratch;                // the builder's (see build_scratch())
   double m_mean_length = 0;
 };
 

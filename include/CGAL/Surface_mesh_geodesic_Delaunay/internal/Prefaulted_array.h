@@ -43,6 +43,21 @@ inline void prefault_for_writing(void* p, std::size_t bytes)
 #endif
 }
 
+/// The pages inside `[p, p + bytes)` are given back to the system (their contents are lost; the
+/// memory stays allocated and reads as zeros when touched again).  A no-op off Linux.
+inline void release_pages(void* p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_DONTNEED)
+  if(p == nullptr || bytes < (std::size_t(1) << 16)) return;
+  static const std::uintptr_t page = [] { const long s = ::sysconf(_SC_PAGESIZE); return s > 0 ? std::uintptr_t(s) : std::uintptr_t(4096); }();
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  if(end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+#else
+  (void)p; (void)bytes;
+#endif
+}
+
 /// `v.assign(n, value)`, the storage prefaulted first when it has to be allocated
 template <class T, class A>
 void assign_prefaulted(std::vector<T, A>& v, std::size_t n, const T& value)

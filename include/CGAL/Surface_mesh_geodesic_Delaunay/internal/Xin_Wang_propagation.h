@@ -890,8 +890,7 @@ private:
   void emit_from_vertex(Index v, double d, Index label)
   {
     // relax the neighbours along edges, and put a window over each opposite edge
-    for(const Index* it = m_mesh.outgoing_begin(v); it != m_mesh.outgoing_end(v); ++it) {
-      const Index h = *it;
+    m_mesh.for_each_outgoing(v, [&](Index h) {
       const Index u = m_mesh.target(h);
       if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit) && m_mesh.is_saddle(u))
         push_vertex_event(u, m_dist[u]);
@@ -901,17 +900,17 @@ private:
         if(relax_vertex(w, d + m_mesh.length(hp), label, v | vertex_bit) && m_mesh.is_saddle(w))
           push_vertex_event(w, m_dist[w]);
       }
-      if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) continue;
+      if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) return;
       const Index e = Intrinsic_mesh::next(h);   // edge opposite v in this face
       const Index g = m_mesh.opposite(e);
-      if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) continue;
+      if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) return;
       const double Lg = m_mesh.length(g);
       double ex, ey;
       m_mesh.apex_frame(e, ex, ey);
       Window w{0., Lg, Lg - ex, -ey, d, g, label, v | vertex_bit, no_window, 0.f,
                face_holds_source(Intrinsic_mesh::face(h), null_index)};
       offer(w);
-    }
+    });
   }
 
   // Windows of a source point with weights `wt` in face `f`, over every edge
