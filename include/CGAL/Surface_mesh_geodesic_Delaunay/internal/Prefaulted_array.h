@@ -21,6 +21,19 @@ namespace CGAL {
 namespace Surface_mesh_geodesic_Delaunay {
 namespace internal {
 
+#if defined(__linux__)
+// madvise(`advice`) over the whole pages inside [p, p + bytes), if there are 64 KB or more;
+// the result is ignored (these are hints)
+inline void advise_whole_pages(void* p, std::size_t bytes, int advice)
+{
+  if(p == nullptr || bytes < (std::size_t(1) << 16)) return;
+  static const std::uintptr_t page = [] { const long s = ::sysconf(_SC_PAGESIZE); return s > 0 ? std::uintptr_t(s) : std::uintptr_t(4096); }();
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  if(end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, advice);
+}
+#endif
+
 /*
  * Fresh memory that is about to be written in full (the per-halfedge and per-vertex arrays
  * of a run, a block of windows): its pages are mapped in one system call instead of one page
@@ -33,26 +46,19 @@ namespace internal {
 inline void prefault_for_writing(void* p, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  if(p == nullptr || bytes < (std::size_t(1) << 16)) return;
-  static const std::uintptr_t page = [] { const long s = ::sysconf(_SC_PAGESIZE); return s > 0 ? std::uintptr_t(s) : std::uintptr_t(4096); }();
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
-  if(end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+  advise_whole_pages(p, bytes, MADV_POPULATE_WRITE);
 #else
   (void)p; (void)bytes;
 #endif
 }
 
 /// The pages inside `[p, p + bytes)` are given back to the system (their contents are lost; the
-/// memory stays allocated and reads as zeros when touched again).  A no-op off Linux.
+/// memory stays allocated and reads as zeros when touched again).  A no-op off Linux and for
+/// small ranges.
 inline void release_pages(void* p, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_DONTNEED)
-  if(p == nullptr || bytes < (std::size_t(1) << 16)) return;
-  static const std::uintptr_t page = [] { const long s = ::sysconf(_SC_PAGESIZE); return s > 0 ? std::uintptr_t(s) : std::uintptr_t(4096); }();
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
-  if(end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  advise_whole_pages(p, bytes, MADV_DONTNEED);
 #else
   (void)p; (void)bytes;
 #endif
