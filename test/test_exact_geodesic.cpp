@@ -16,6 +16,7 @@
 #include <smgd_support/generated_meshes.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Chunked_buckets.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Prefaulted_array.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -285,6 +286,52 @@ TEST(Prefaulted_arrays, mapping_ahead_keeps_the_contents)
   I::prefault_for_writing(w.data() + 3, (w.size() - 5) * sizeof(std::uint32_t));
   I::prefault_for_writing(nullptr, 1 << 20);
   for(std::size_t i = 0; i < w.size(); ++i) ASSERT_EQ(w[i], std::uint32_t(i * 2654435761u)) << i;
+}
+
+// The propagation's buckets keep their records in chunks shared by all buckets: checked against
+// one vector per bucket, with pushes into buckets far ahead, buckets refilled after a drain,
+// chunks reused after a clear(), and the grouped drain (a stable counting sort by digit).
+TEST(Chunked_buckets, drains_what_was_pushed_in_order)
+{
+  namespace I = SMGD::internal;
+  struct Record { std::uint32_t value, serial; };
+  I::Chunked_buckets<Record> buckets;
+  CGAL::Random random(20261213);
+  std::vector<std::uint32_t> count(16);
+  auto digit = [](const Record& r) -> std::size_t { return r.value % 16; };
+  for(int round = 0; round < 3; ++round) {
+    std::vector<std::vector<Record> > expected;
+    std::uint32_t serial = 0;
+    std::size_t drained = 0;
+    for(int step = 0; step < 40000; ++step) {
+      // mostly pushes, into the next few buckets and now and then far ahead
+      const std::size_t b = drained + std::size_t(random.get_int(0, 4)) + (random.get_int(0, 100) == 0 ? 60 : 0);
+      const Record r{std::uint32_t(random.get_int(0, 1 << 20)), serial++};
+      buckets.push(b, r);
+      if(b >= expected.size()) expected.resize(b + 1);
+      expected[b].push_back(r);
+      if(random.get_int(0, 500) != 0) continue;
+      // drain the first bucket, grouped or not
+      std::vector<Record> out;
+      std::vector<Record> want = expected[drained];
+      ASSERT_EQ(buckets.size(drained), want.size());
+      if(drained % 2 == 0) {
+        buckets.drain(drained, out);
+      } else {
+        buckets.drain_grouped(drained, out, digit, count);
+        std::stable_sort(want.begin(), want.end(), [&](const Record& x, const Record& y) { return digit(x) < digit(y); });
+      }
+      ASSERT_EQ(out.size(), want.size());
+      for(std::size_t i = 0; i < out.size(); ++i) ASSERT_EQ(out[i].serial, want[i].serial) << "bucket " << drained;
+      ASSERT_TRUE(buckets.empty(drained));
+      expected[drained].clear();
+      if(random.get_int(0, 3) != 0) ++drained;   // else the drained bucket is filled again
+    }
+    ASSERT_EQ(buckets.number_of_buckets(), expected.size());
+    for(std::size_t b = drained; b < expected.size(); ++b) ASSERT_EQ(buckets.size(b), expected[b].size());
+    buckets.clear();
+    ASSERT_EQ(buckets.number_of_buckets(), 0u);
+  }
 }
 
 // ------------------------------------------------------------------ oracle-free

@@ -177,13 +177,8 @@ public:
         throw std::invalid_argument("exact geodesics: vertex index map is not in [0, num_vertices)");
       m_vertices[i] = v;
     }
-    m_faces.resize(num_faces(tm));
-    for(face_descriptor f : faces(tm)) {
-      const std::size_t i = get(fim, f);
-      if(i >= m_faces.size())
-        throw std::invalid_argument("exact geodesics: face index map is not in [0, num_faces)");
-      m_faces[i] = f;
-    }
+    // (the face index map's range is checked while building; the table of faces by index is
+    // built at the first query that needs it)
     m_vertex_index = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
     m_face_index = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
 
@@ -354,7 +349,7 @@ public:
   // not documented: the internal propagation and its counters, for tests and benchmarks
   const internal::Xin_Wang_propagation& engine() const { return *m_engine; }
   // the engine's index of face f; `prepare_point_queries()` runs the propagation with windows
-  internal::Index face_index(face_descriptor f) const { return internal::Index(checked_face_index(f)); }
+  internal::Index face_index(face_descriptor f) { return internal::Index(checked_face_index(f)); }
   void prepare_point_queries() { run(true); }
   const internal::Xin_Wang_propagation::Statistics& statistics() const { return m_engine->statistics(); }
 #endif
@@ -402,15 +397,30 @@ private:
     return i;
   }
 
-  std::size_t checked_face_index(face_descriptor f) const
+  // the faces by index, built at the first face query or face source (4 to 8 bytes a face
+  // that runs from vertex sources do not need)
+  const std::vector<face_descriptor>& faces_by_index()
+  {
+    if(m_faces.size() != num_faces(m_tm)) {
+      m_faces.assign(num_faces(m_tm), face_descriptor());
+      for(face_descriptor f : faces(m_tm)) {
+        const std::size_t i = m_face_index(f);   // (in range: checked at build)
+        if(i < m_faces.size()) m_faces[i] = f;
+      }
+    }
+    return m_faces;
+  }
+
+  std::size_t checked_face_index(face_descriptor f)
   {
     const std::size_t i = m_face_index(f);
-    if(i >= m_faces.size() || m_faces[i] != f)
+    const std::vector<face_descriptor>& faces = faces_by_index();
+    if(i >= faces.size() || faces[i] != f)
       throw std::invalid_argument("exact geodesics: the face is not a face of the mesh");
     return i;
   }
 
-  internal::Index location_weights(const Face_location& loc, double w[3]) const
+  internal::Index location_weights(const Face_location& loc, double w[3])
   {
     const internal::Index f = internal::Index(checked_face_index(loc.first));
     double s = 0;
@@ -426,8 +436,9 @@ private:
   }
 
   template <class OutputIterator>
-  OutputIterator to_locations(const std::vector<internal::Surface_point>& path, OutputIterator out) const
+  OutputIterator to_locations(const std::vector<internal::Surface_point>& path, OutputIterator out)
   {
+    const std::vector<face_descriptor>& faces = faces_by_index();
     for(const internal::Surface_point& p : path) {
       std::array<FT, 3> w = {{FT(0), FT(0), FT(0)}};
       switch(p.kind) {
@@ -448,12 +459,12 @@ private:
         const int i = int(p.element % 3);
         w[i] = FT(1 - p.a);
         w[(i + 1) % 3] = FT(p.a);
-        *out++ = Face_location(m_faces[f], w);
+        *out++ = Face_location(faces[f], w);
         break;
       }
       case internal::Surface_point::FACE:
         w[0] = FT(p.a); w[1] = FT(p.b); w[2] = FT(p.c);
-        *out++ = Face_location(m_faces[p.element], w);
+        *out++ = Face_location(faces[p.element], w);
         break;
       }
     }
@@ -464,7 +475,7 @@ private:
   Geom_traits m_gt;
   Vertex_point_map m_vpm;
   std::vector<vertex_descriptor> m_vertices;  // by index
-  std::vector<face_descriptor> m_faces;       // by index
+  std::vector<face_descriptor> m_faces;       // by index (see faces_by_index())
   std::function<std::size_t(vertex_descriptor)> m_vertex_index;
   std::function<std::size_t(face_descriptor)> m_face_index;
   internal::Intrinsic_mesh m_mesh;

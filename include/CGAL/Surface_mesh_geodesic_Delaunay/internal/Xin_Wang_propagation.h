@@ -17,6 +17,7 @@
 // "one angle, one split" and the vertex-distance filter prune the rest.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Chunked_buckets.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Prefaulted_array.h>
 
 #include <algorithm>
@@ -65,7 +66,7 @@ class alignas(64) Xin_Wang_propagation
     Index halfedge;  // the window propagates into face(halfedge)
     Index label;     // index of the original source
     Index from;      // the parent window, or the pseudo-source vertex | vertex_bit, or null_index (a face source)
-    Index next;      // next pending window on the same halfedge (EDGE_BATCHED), or no_window
+    Index next;      // next pending window on the same halfedge (EDGE_BATCHED), or no_window; once released, the next free window
     // EDGE_BATCHED, for the first window of a halfedge's pending list (the newest): the
     // smallest key of the list, i.e. of the halfedge's live event (kept here, not in the
     // halfedge state: 4 bytes less on every halfedge)
@@ -148,6 +149,13 @@ public:
     assign_prefaulted(m_dist, mesh.number_of_vertices(), infinity);
     assign_prefaulted(m_label, mesh.number_of_vertices(), null_index);
     assign_prefaulted(m_hstate, mesh.number_of_halfedges(), Halfedge_state());
+    // Address space only (pages are mapped as they are written): lists that would otherwise
+    // double while a run grows, each copy leaving a resident hole in the heap
+    m_touched_halfedges.reserve(mesh.number_of_halfedges() / 4 + 1);
+    m_bucket_work.reserve(mesh.number_of_halfedges() / 4 + 1024);
+    while(mesh.number_of_halfedges() > 0 && ((mesh.number_of_halfedges() - 1) >> m_group_shift) >= group_digits - 1)
+      ++m_group_shift;
+    m_touched_vertices.reserve(mesh.number_of_vertices());
     int exponent = 0;
     const double mean = mesh.mean_edge_length();
     if(mean > 0 && std::isfinite(mean)) std::frexp(mean, &exponent);
@@ -357,7 +365,11 @@ private:
       } else {
         for_each_touched_halfedge([&](Index h) {
           Halfedge_state& hs = m_hstate[h];
-          for(Index id = hs.pending_head(); id != no_window; id = m_windows[id].next) release(id);
+          for(Index id = hs.pending_head(); id != no_window; ) {
+            const Index next = m_windows[id].next;
+            release(id);   // (links it into the free list through `next`)
+            id = next;
+          }
           hs.set_pending_head(no_window);
         });
         m_queue = decltype(m_queue)();
@@ -500,7 +512,7 @@ private:
     for(Index h : m_slotted_halfedges) m_halfedge_slot[h] = 0;
     m_slotted_halfedges.clear();
     m_windows.clear();
-    m_free.clear();
+    m_free_head = no_window;
     m_kept.clear();
     m_halfedge_window_begin.clear();
     m_halfedge_windows.clear();
@@ -517,18 +529,15 @@ private:
   // what the stop radius and the target set need.
   void run_buckets(Target_tracker& targets, double& stop_key)
   {
-    for(m_bucket_current = 0; m_bucket_current < m_buckets.size(); ) {
-      if(m_buckets[m_bucket_current].empty()) {
-        std::vector<Event>().swap(m_buckets[m_bucket_current]);  // done: give its memory back
+    for(m_bucket_current = 0; m_bucket_current < m_buckets.number_of_buckets(); ) {
+      if(m_buckets.empty(m_bucket_current)) {
         ++m_bucket_current;
         continue;
       }
       const double lower = double(m_bucket_current) * m_bucket_width;
       if(lower > m_max_distance) { stop_key = m_max_distance; return; }
       if(!targets.empty() && targets.all_final(lower, m_dist, m_touched_vertices.size())) { stop_key = lower; return; }
-      m_bucket_work.clear();
-      m_bucket_work.swap(m_buckets[m_bucket_current]);
-      sort_by_id(m_bucket_work);
+      drain_current_bucket();
       m_stats.max_queue_size = std::max(m_stats.max_queue_size, m_bucket_work.size());
       // The bucket's halfedges are spread over the mesh: fetch what the
       // batches a few steps ahead will read (their state, first window and
@@ -586,31 +595,23 @@ private:
     if(head != no_window) prefetch(&m_windows[head]);
   }
 
-  // Stable LSD radix sort on the id (three 11-bit passes; a pass whose digit
-  // is the same for all events is skipped).  Only the id order matters: of the
-  // events of one halfedge or vertex exactly one is not stale (pushed only
-  // when its key decreases), whatever their order.  A small bucket is left as
-  // it is: what it reads fits in the cache (measured: sorting buckets under
-  // 256 events cost 3-5 % of the evolution's target runs, which are made of
-  // them, and nothing on full runs).
-  void sort_by_id(std::vector<Event>& v)
+  // A bucket is processed grouped by halfedge id (groups of 2^m_group_shift
+  // consecutive halfedges, at most 2047 groups; the vertex events last), for
+  // memory locality: one counting pass straight from the bucket's chunks.
+  // Only the grouping matters: of the events of one halfedge or vertex exactly
+  // one is not stale (pushed only when its key decreases), whatever their
+  // order, and the pruning rules hold in any order.  (A full three-pass radix
+  // sort by id needed a second array of the bucket's size and was no faster.)
+  // A small bucket is left as it is: what it reads fits in the cache
+  // (measured: sorting buckets under 256 events cost 3-5 % of the evolution's
+  // target runs, which are made of them, and nothing on full runs).
+  void drain_current_bucket()
   {
-    const std::size_t n = v.size();
-    if(n < 256) return;
-    m_sort_scratch.resize(n);
-    Event* from = v.data();
-    Event* to = m_sort_scratch.data();
-    for(int pass = 0; pass < 3; ++pass) {
-      const int shift = 11 * pass;
-      std::fill(m_sort_count, m_sort_count + 2048, Index(0));
-      for(std::size_t i = 0; i < n; ++i) ++m_sort_count[(from[i].id >> shift) & 2047];
-      if(m_sort_count[(from[0].id >> shift) & 2047] == n) continue;  // one digit: nothing to do
-      Index sum = 0;
-      for(std::size_t d = 0; d < 2048; ++d) { const Index c = m_sort_count[d]; m_sort_count[d] = sum; sum += c; }
-      for(std::size_t i = 0; i < n; ++i) to[m_sort_count[(from[i].id >> shift) & 2047]++] = from[i];
-      std::swap(from, to);
-    }
-    if(from != v.data()) std::copy(from, from + n, v.data());
+    if(m_buckets.size(m_bucket_current) < 256) { m_buckets.drain(m_bucket_current, m_bucket_work); return; }
+    const unsigned shift = m_group_shift;
+    m_buckets.drain_grouped(m_bucket_current, m_bucket_work, [shift](const Event& e) -> std::size_t {
+      return (e.id & vertex_bit) ? group_digits - 1 : std::min<std::size_t>(e.id >> shift, group_digits - 2);
+    }, m_group_count);
   }
 
   Index allocate(const Window& w)
@@ -618,8 +619,9 @@ private:
     ++m_stats.windows_created;
     ++m_live;
     m_stats.max_live_windows = std::max(m_stats.max_live_windows, m_live);
-    if(!m_free.empty()) {
-      Index id = m_free.back(); m_free.pop_back();
+    if(m_free_head != no_window) {
+      const Index id = m_free_head;
+      m_free_head = m_windows[id].next;
       m_windows[id] = w;
       return id;
     }
@@ -632,7 +634,7 @@ private:
   void release(Index id)
   {
     --m_live;
-    if(!m_keep_windows) m_free.push_back(id);
+    if(!m_keep_windows) { m_windows[id].next = m_free_head; m_free_head = id; }
   }
 
   void push(float key, Index id)
@@ -643,8 +645,7 @@ private:
       const double b = std::floor(distance_of_key(key) / m_bucket_width);
       std::size_t i = b < double(max_buckets) ? (b > 0 ? std::size_t(b) : 0) : max_buckets;
       i = std::max(i, m_bucket_current);
-      if(i >= m_buckets.size()) m_buckets.resize(i + 1);
-      m_buckets[i].push_back(Event{key, id});
+      m_buckets.push(i, Event{key, id});
       return;
     }
     m_queue.push(Event{key, id});
@@ -702,7 +703,8 @@ private:
     if(m_all_touched) return;
     if(m_touched_halfedges.size() >= m_hstate.size() / 4) {
       m_all_touched = true;
-      std::vector<Index>().swap(m_touched_halfedges);
+      release_pages(m_touched_halfedges.data(), m_touched_halfedges.capacity() * sizeof(Index));
+      m_touched_halfedges.clear();
       return;
     }
     m_touched_halfedges.push_back(h);
@@ -742,12 +744,6 @@ private:
     if(f > 0) return step_magnitude(f, -1);
     return double(f) <= d ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());  // 0 stays 0
   }
-  static float round_nearest(double x)
-  {
-    const double big = std::numeric_limits<float>::max();
-    return x > big ? std::numeric_limits<float>::infinity()
-                   : (x < -big ? -std::numeric_limits<float>::infinity() : float(x));
-  }
   // The floats hold distances and crossings in units of m_unit, a power of
   // two near the mean edge length: scaling by it is exact, and it keeps them
   // far from the float range's ends whatever the mesh's size (a mesh scaled
@@ -756,19 +752,25 @@ private:
   double distance_of_key(float key) const { return double(key) * m_unit; }
   float apex_bound(double d) const { return round_up(d * m_inv_unit); }
   double recorded_distance(float f) const { return double(f) * m_unit; }
-  float crossing_of(double x) const { return round_nearest(x * m_inv_unit); }
-
-  // One angle, one split against the recorded crossing `best_x` (rounded to
-  // float: within 2^-24 relative of the winner's, 2^-150 absolute): a window
-  // crossing within twice that of it keeps both children.  Keeping is always
-  // safe; only pruning needs the side to be certain.  (An infinite record
-  // decides nothing: NaN comparisons.)
-  void one_split(double xs, float best_x, bool& left, bool& right) const
+  // the crossing `x` of the winner's ray with an edge of length `L` (0 < x < L: the winner
+  // splits), as the nearest of 65536 steps
+  static std::uint16_t crossing_of(double x, double L)
   {
-    const double x = xs * m_inv_unit, bx = best_x;
-    const double tol = std::abs(bx) * 0x1p-23 + 0x1p-149;
-    if(x < bx - tol) right = false;
-    else if(x > bx + tol) left = false;
+    const double f = x / L * 65535.;
+    return f > 0 ? (f < 65535. ? std::uint16_t(f + 0.5) : std::uint16_t(65535)) : std::uint16_t(0);
+  }
+
+  // One angle, one split against the recorded crossing `best_x` (within half a
+  // step, L / 131070, of the winner's, up to the rounding of x / L): a window
+  // crossing within a whole step of it keeps both children.  Keeping is always
+  // safe; only pruning needs the side to be certain.  (Called only once a
+  // crossing is recorded.)
+  static void one_split(double xs, std::uint16_t best_x, double L, bool& left, bool& right)
+  {
+    const double step = L / 65535.;
+    const double bx = double(best_x) * step;
+    if(xs < bx - step) right = false;
+    else if(xs > bx + step) left = false;
   }
 
   // Xin-Wang filter on the two endpoints v1 = source(h), v2 = target(h) of the
@@ -1043,7 +1045,7 @@ private:
       Halfedge_state& best = m_hstate[h];
       const double recorded = recorded_distance(best.apex_dist);
       if(dc < recorded && longer(recorded, dc)) {  // a clearly better window: it may split
-        best.apex_dist = apex_bound(dc); best.apex_x = crossing_of(xs);
+        best.apex_dist = apex_bound(dc); best.apex_x = crossing_of(xs, L);
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
           push_vertex_event(c, dc);
@@ -1051,7 +1053,7 @@ private:
         // One angle, one split: a window reaching the apex later than the
         // recorded one keeps only the child on its own side of the winner's ray
         // (unless a face source may lie in its cone: see one_split_applies()).
-        if(one_split_applies(w)) one_split(xs, best.apex_x, left, right);
+        if(one_split_applies(w)) one_split(xs, best.apex_x, L, left, right);
       }
     } else if(grazes_apex(w, xs, L)) {
       relax_grazed_apex(w, id, h, cx, cy);
@@ -1131,14 +1133,14 @@ private:
       Halfedge_state& best = m_hstate[h];
       const double recorded = recorded_distance(best.apex_dist);
       if(dmin < recorded && longer(recorded, dmin)) {
-        best.apex_dist = apex_bound(dmin); best.apex_x = crossing_of(m_batch_xs[imin]);
+        best.apex_dist = apex_bound(dmin); best.apex_x = crossing_of(m_batch_xs[imin], L);
         winner = imin;
         const Index c = m_mesh.apex(h);
         if(relax_vertex(c, dmin, m_windows[m_batch[imin]].label, m_batch[imin]) && m_mesh.is_saddle(c))
           push_vertex_event(c, dmin);
       }
     }
-    const float best_x = m_hstate[h].apex_x;
+    const std::uint16_t best_x = m_hstate[h].apex_x;
     for(std::size_t i = 0; i < n; ++i) {
       const Index id = m_batch[i];
       const Window w = m_windows[id];
@@ -1148,7 +1150,7 @@ private:
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
       if(!(left && right) && grazes_apex(w, xs, L)) relax_grazed_apex(w, id, h, cx, cy);
-      if(left && right && i != winner && one_split_applies(w)) one_split(xs, best_x, left, right);
+      if(left && right && i != winner && one_split_applies(w)) one_split(xs, best_x, L, left, right);
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
@@ -1429,17 +1431,19 @@ private:
   std::vector<double> m_dist;
   std::vector<Index> m_label;
   std::vector<Index> m_touched_vertices;
-  // Everything the propagation keeps per halfedge, in 12 bytes (with many
+  // Everything the propagation keeps per halfedge, in 10 bytes (with many
   // sources every halfedge's state is live: it is most of a run's memory).
-  // The floats are bounds, never answers: the apex distance is rounded up,
-  // and a crossing within the rounding of the recorded one decides nothing
-  // (see one_split()); both in units of m_unit (see key_of()).  The smallest
-  // key of the pending windows is in the first of them (Window::batch_key).
-  // Distances come from the windows, in double.
+  // The recorded values are bounds, never answers: the apex distance is a
+  // float rounded up, in units of m_unit (see key_of()); the crossing is a
+  // 16-bit fraction of the edge, and a crossing within its rounding decides
+  // nothing (see one_split()).  The smallest key of the pending windows is in
+  // the first of them (Window::batch_key).  Distances come from the windows,
+  // in double.  (Packed to 2-byte alignment: `pending` sits at offset 6.)
+#pragma pack(push, 2)
   struct Halfedge_state
   {
     float apex_dist = std::numeric_limits<float>::infinity(); // best distance seen at the apex of the face ahead ...
-    float apex_x = 0;        // ... and where its ray crossed the edge (one angle, one split)
+    std::uint16_t apex_x = 0;  // ... and where its ray crossed the edge, in 1/65535 of its length (one angle, one split)
     Index pending = no_window; // the windows waiting on it (EDGE_BATCHED) (linked through Window::next), | touched_bit once touched
     Index pending_head() const { return pending & ~touched_bit; }
     void set_pending_head(Index id) { pending = (pending & touched_bit) | id; }
@@ -1447,7 +1451,8 @@ private:
   };
   static constexpr Index touched_bit = Index(1) << 31;
   static constexpr Index no_window = touched_bit - 1;  // window ids are below it
-  static_assert(sizeof(Halfedge_state) == 12, "the halfedge state should stay 12 bytes");
+#pragma pack(pop)
+  static_assert(sizeof(Halfedge_state) == 10, "the halfedge state should stay 10 bytes");
   std::vector<Halfedge_state> m_hstate;
   std::vector<Index> m_touched_halfedges;   // unless m_all_touched
   bool m_all_touched = false;
@@ -1465,15 +1470,17 @@ private:
   int m_offer_filter = 1;
 
   Window_pool m_windows;
-  std::vector<Index> m_free;
+  Index m_free_head = no_window;   // released windows, linked through Window::next
   std::vector<Index> m_kept;
   std::vector<Index> m_vertex_parent;
   std::vector<Index> m_halfedge_window_begin, m_halfedge_windows;
   std::priority_queue<Event, std::vector<Event>, std::greater<Event> > m_queue;
   static constexpr std::size_t max_buckets = std::size_t(1) << 24;
-  std::vector<std::vector<Event> > m_buckets;   // BUCKETED
-  std::vector<Event> m_bucket_work, m_sort_scratch;
-  Index m_sort_count[2048];
+  Chunked_buckets<Event> m_buckets;   // BUCKETED
+  std::vector<Event> m_bucket_work;
+  static constexpr std::size_t group_digits = 2048;
+  std::vector<std::uint32_t> m_group_count = std::vector<std::uint32_t>(group_digits);
+  unsigned m_group_shift = 0;   // the smallest with (number of halfedges - 1) >> it < group_digits - 1
   std::size_t m_bucket_current = 0;
   double m_bucket_width = 1;
   double m_unit = 1, m_inv_unit = 1;  // of the float state: a power of two near the mean edge length
