@@ -283,6 +283,7 @@ private:
     m_fan_out.clear();
     for(std::size_t v = 0; v < m_nv; ++v)
       if(m_vflags[v] & MULTI_FAN) { m_first_out[v] = Index(m_fan_begin.size() - 1); m_fan_begin.push_back(0); }
+    release_temporary(reached);
     if(m_fan_begin.size() == 1) return;
     for(std::size_t h = 0; h < nh; ++h) {
       const Index v = m_he[h].source;
@@ -379,6 +380,18 @@ private:
       const bool border = (m_vflags[v] & BORDER) != 0;
       if(angles[v].exceeds(border ? 1 : 2)) m_vflags[v] |= SADDLE;
     }
+    release_temporary(angles);
+  }
+
+  // The pages of a temporary about to be freed are given back first: freed inside a heap that
+  // has free space (after an earlier large computation) the block stays resident, and the
+  // arrays allocated next go elsewhere in the heap (measured: a 2,000-source run of armadillo
+  // after one of CGAL's Surface_mesh_shortest_path peaked 0.6 MB higher, the size of `angles`).
+  template <class T>
+  static void release_temporary(std::vector<T>& v)
+  {
+    release_pages(v.data(), v.capacity() * sizeof(T));
+    std::vector<T>().swap(v);
   }
 
   std::size_t m_nv = 0;

@@ -1484,7 +1484,10 @@ private:
   std::size_t m_bucket_current = 0;
   double m_bucket_width = 1;
   double m_unit = 1, m_inv_unit = 1;  // of the float state: a power of two near the mean edge length
-  double m_bucket_factor = 1;  // bucket width / mean edge length
+  // bucket width / mean edge length.  0.7 rather than 1: a thinner front, so fewer windows wait
+  // at once (2,000 sources: peak RSS -0.15 to -0.3 MB on armadillo and bunny00) and slightly
+  // fewer are created (-0.2 to -0.6 % with 1, 100 and 2,000 sources); time within noise
+  double m_bucket_factor = 0.7;
   std::size_t m_live = 0;
   Statistics m_stats;
 };
