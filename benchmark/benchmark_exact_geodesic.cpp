@@ -9,7 +9,11 @@
 // Rows: bunny00, armadillo, refined_elephant with 1, 100 and 2000 sources.
 // --large adds refined_elephant after two Loop subdivisions (711K vertices)
 // with 10000 and 2800 sources, ours only; --large-smsp also runs SMSP there
-// (about a minute and several GB per row).
+// (about a minute and several GB per row).  --large also adds one source on
+// armadillo after one Loop subdivision (104K vertices) and on the 711K mesh,
+// ours only, and prints our one-source times beside VTP's (Qin et al. 2016, the
+// fastest public exact code), as issue 3 gives them for this machine class:
+// VTP is not in this repository, so those are quoted figures, not a run.
 // Both sides compute every vertex's distance: ours through
 // exact_geodesic_distances() (with nearest sources), SMSP through
 // build_sequence_tree() and one shortest_distance_to_source_points() per vertex.
@@ -38,6 +42,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <queue>
 #include <set>
@@ -112,10 +117,17 @@ int main(int argc, char** argv)
   const std::size_t repeats = smgd_bench::repeats_from_environment(3);
 
   struct Row { std::string mesh; int loop; std::vector<std::size_t> sources; bool smsp; };
+  // VTP's one-source times quoted by issue 3 (measured on a machine like ours), by row label
+  const std::vector<std::pair<std::string, double> > vtp_seconds = {
+    {"bunny00", 0.28}, {"refined_elephant", 0.27}, {"armadillo +1 Loop", 1.25}, {"refined_elephant +2 Loop", 23.}};
+  std::vector<std::pair<std::string, double> > one_source_seconds;   // ours, by row label
   std::vector<Row> rows = {{"bunny00", 0, {1, 100, 2000}, true},
                            {"armadillo", 0, {1, 100, 2000}, true},
                            {"refined_elephant", 0, {1, 100, 2000}, true}};
-  if(large) rows.push_back(Row{"refined_elephant", 2, {10000, 2800}, large_smsp});
+  if(large) {
+    rows.push_back(Row{"refined_elephant", 2, {10000, 2800, 1}, large_smsp});
+    rows.push_back(Row{"armadillo", 1, {1}, false});
+  }
 
   smgd_bench::Comparison_table table("exact geodesic distances, all vertices (one thread)",
                                      {"vertices", "sources", "windows", "max rel diff", "edge Dijkstra"},
@@ -148,10 +160,13 @@ int main(int argc, char** argv)
         windows = g.statistics().windows_created;
       }, repeats);
       const smgd_bench::Measurement floor = smgd_bench::measure([&] { graph.run(sources, floor_d); }, repeats);
+      if(n == 1) one_source_seconds.emplace_back(label, ours.median_seconds);
+      // (SMSP from one source on the 711K mesh would take tens of minutes: never run)
+      const bool smsp_here = row.smsp && !(row.loop > 0 && n == 1);
 
       smgd_bench::Measurement reference;
       std::string diff = "-";
-      if(row.smsp) {
+      if(smsp_here) {
         auto smsp_run = [&] {
           SMSP smsp(mesh);
           for(vertex_descriptor v : sources) smsp.add_source_point(v);
@@ -180,5 +195,13 @@ int main(int argc, char** argv)
     }
   }
   table.print(std::cout);
+  std::cout << "\none source, ours beside VTP (Qin et al. 2016; VTP's times as issue 3 quotes them for "
+               "this machine class, not run here)\n";
+  for(const auto& vtp : vtp_seconds)
+    for(const auto& ours : one_source_seconds)
+      if(ours.first == vtp.first)
+        std::cout << "  " << std::left << std::setw(26) << vtp.first << " ours " << smgd_bench::format_seconds(ours.second)
+                  << "   VTP " << smgd_bench::format_seconds(vtp.second) << "   VTP / ours "
+                  << std::fixed << std::setprecision(2) << vtp.second / ours.second << "x\n" << std::defaultfloat;
   return EXIT_SUCCESS;
 }
