@@ -8,6 +8,7 @@
 #ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_CHUNKED_BUCKETS_H
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_CHUNKED_BUCKETS_H
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
