@@ -77,16 +77,14 @@ public:
     for(std::uint32_t c = b.first; c != none; ) {
       Chunk& k = chunk(c);
       for(std::uint32_t j = 0; j < k.size; ++j) *to++ = k.records[j];
-      const std::uint32_t next = k.next;
-      k.next = m_free;
-      m_free = c;
-      c = next;
+      c = give_back(c);
     }
     b = Bucket();
   }
 
   /// the same, `out` grouped by `digit(r)` in `[0, count.size())` (a counting sort, stable),
-  /// straight from the chunks: no second array
+  /// straight from the chunks: no second array.  On return `count[g]` is the end of group `g`
+  /// in `out`.
   template <class Digit>
   void drain_grouped(std::size_t i, std::vector<Record>& out, const Digit& digit, std::vector<std::uint32_t>& count)
   {
@@ -102,10 +100,7 @@ public:
     for(std::uint32_t c = b.first; c != none; ) {
       Chunk& k = chunk(c);
       for(std::uint32_t j = 0; j < k.size; ++j) out[count[digit(k.records[j])]++] = k.records[j];
-      const std::uint32_t next = k.next;
-      k.next = m_free;
-      m_free = c;
-      c = next;
+      c = give_back(c);
     }
     b = Bucket();
   }
@@ -120,6 +115,16 @@ public:
 
 private:
   Chunk& chunk(std::uint32_t c) { return m_slabs[c >> slab_shift][c & ((1u << slab_shift) - 1)]; }
+
+  // puts chunk `c` back on the free list; returns the chunk that followed it
+  std::uint32_t give_back(std::uint32_t c)
+  {
+    Chunk& k = chunk(c);
+    const std::uint32_t next = k.next;
+    k.next = m_free;
+    m_free = c;
+    return next;
+  }
 
   std::uint32_t new_chunk()
   {

@@ -544,6 +544,7 @@ private:
       // face; then the faces across, whose states the children update).
       const std::size_t n = m_bucket_work.size();
       for(std::size_t i = 0; i < n; ++i) {
+        if(i % walk_block == 0) walk_pending_lists(i, std::min(n, i + walk_block));
         if(i + 8 < n) prefetch_batch_early(m_bucket_work[i + 8]);
         if(i + 4 < n) prefetch_batch_late(m_bucket_work[i + 4]);
         const Event& e = m_bucket_work[i];
@@ -564,6 +565,36 @@ private:
         }
       }
     }
+  }
+
+  // Brings into the cache the pending windows of the halfedge events
+  // m_bucket_work[begin, end), walking their lists side by side: one link of each
+  // list per round, so that the cache misses of a round overlap.  Walked one list
+  // after the other, as process_halfedge() reads them, each miss waits for the one
+  // before: that walk was a third of a single-source run on 178K vertices (batches of
+  // about 40 windows, spread over the pool by the free list).  Measured, one source,
+  // blocks of 32 events: 711K vertices -42 %, 178K -9 to -13 %, 104K and below
+  // within noise.  Reads only; a list that grows before it is processed changes
+  // nothing.
+  void walk_pending_lists(std::size_t begin, std::size_t end)
+  {
+    Index cursor[walk_block];
+    std::size_t active = 0;
+    for(std::size_t i = begin; i < end; ++i) {
+      const Index id = m_bucket_work[i].id;
+      if(id & vertex_bit) continue;
+      const Index head = m_hstate[id].pending_head();
+      if(head != no_window) cursor[active++] = head;
+    }
+    std::size_t links = 0;
+    while(active > 0) {
+      for(std::size_t a = 0; a < active; ) {
+        const Index next = m_windows[cursor[a]].next;
+        if(next == no_window) cursor[a] = cursor[--active];
+        else { cursor[a++] = next; ++links; }
+      }
+    }
+    m_walked_links += links;   // (observed, so that the walk is not optimised away)
   }
 
   // (GCC deletes calls to a function that only prefetches, as free of side
@@ -1478,6 +1509,8 @@ private:
   static constexpr std::size_t max_buckets = std::size_t(1) << 24;
   Chunked_buckets<Event> m_buckets;   // BUCKETED
   std::vector<Event> m_bucket_work;
+  static constexpr std::size_t walk_block = 32;   // see walk_pending_lists()
+  std::size_t m_walked_links = 0;
   static constexpr std::size_t group_digits = 2048;
   std::vector<std::uint32_t> m_group_count = std::vector<std::uint32_t>(group_digits);
   unsigned m_group_shift = 0;   // the smallest with (number of halfedges - 1) >> it < group_digits - 1
