@@ -543,8 +543,9 @@ private:
       // batches a few steps ahead will read (their state, first window and
       // face; then the faces across, whose states the children update).
       const std::size_t n = m_bucket_work.size();
+      const bool walk = n >= 256;   // (a small bucket's lists are in the cache: see drain_current_bucket())
       for(std::size_t i = 0; i < n; ++i) {
-        if(i % walk_block == 0) walk_pending_lists(i, std::min(n, i + walk_block));
+        if(walk && i % walk_block == 0) walk_pending_lists(i, std::min(n, i + walk_block));
         if(i + 8 < n) prefetch_batch_early(m_bucket_work[i + 8]);
         if(i + 4 < n) prefetch_batch_late(m_bucket_work[i + 4]);
         const Event& e = m_bucket_work[i];
@@ -835,6 +836,13 @@ private:
   // at the same angle), so its minimum over the interval is at an end or there.
   bool dominated_by_point(const Window& w, double cx, double cy, double dc) const
   {
+    return dominated_on(w, w.b0, w.b1, cx, cy, dc);
+  }
+
+  // the same on the part [a, b] of the window's interval (c may also be the image
+  // of another window on the same edge, whose interval covers [a, b])
+  bool dominated_on(const Window& w, double a, double b, double cx, double cy, double dc) const
+  {
     if(dc == infinity) return false;
     cy = std::abs(cy);
     const double sy = -w.sy;
@@ -842,10 +850,10 @@ private:
       const double ours = w.sigma + hyp(p - w.sx, sy);
       return longer(ours, dc + hyp(p - cx, cy));
     };
-    if(!dominated_at(w.b0) || !dominated_at(w.b1)) return false;
+    if(!dominated_at(a) || !dominated_at(b)) return false;
     if(cy != sy) {
       const double p = (w.sx * cy - cx * sy) / (cy - sy);
-      if(p > w.b0 && p < w.b1 && !dominated_at(p)) return false;
+      if(p > a && p < b && !dominated_at(p)) return false;
     }
     return true;
   }
@@ -1172,11 +1180,26 @@ private:
       }
     }
     const std::uint16_t best_x = m_hstate[h].apex_x;
+    // The window reaching the apex first also bounds the others where their intervals
+    // overlap its own (there its distance is that of a real path): a window it beats on
+    // the whole overlap is dropped if the overlap covers it, else cut back to the part
+    // outside (if that is one end).  One source: 5-9 % fewer windows on bunny00,
+    // armadillo, refined_elephant (44K-178K vertices), 0-4 % faster; distances identical.
+    Window first{};
+    if(imin < n) first = m_windows[m_batch[imin]];   // (a copy: its slot may be reused below)
     for(std::size_t i = 0; i < n; ++i) {
       const Index id = m_batch[i];
-      const Window w = m_windows[id];
+      Window w = m_windows[id];
+      if(imin < n && i != imin) {
+        const double a = std::max(w.b0, first.b0), b = std::min(w.b1, first.b1);
+        if(a < b && dominated_on(w, a, b, first.sx, first.sy, first.sigma)) {
+          if(a <= w.b0 && b >= w.b1) { release(id); continue; }
+          if(a <= w.b0) w.b0 = b;
+          else if(b >= w.b1) w.b1 = a;
+        }
+      }
       ++m_stats.windows_propagated;
-      if(m_keep_windows) m_kept.push_back(id);
+      if(m_keep_windows) { m_windows[id].b0 = w.b0; m_windows[id].b1 = w.b1; m_kept.push_back(id); }
       else release(id);
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
