@@ -574,9 +574,10 @@ private:
   // after the other, as process_halfedge() reads them, each miss waits for the one
   // before: that walk was a third of a single-source run on 178K vertices (batches of
   // about 40 windows, spread over the pool by the free list).  Measured, one source,
-  // blocks of 32 events: 711K vertices -42 %, 178K -9 to -13 %, 104K and below
-  // within noise.  Reads only; a list that grows before it is processed changes
-  // nothing.
+  // blocks of 32 events: 711K vertices -42 % (-27 % with blocks of 16, then -20 %
+  // from 16 to 32), 178K -9 to -13 %, 104K and below within noise.  (Advancing the
+  // next block's walk by prefetches while this block is processed was slower.)
+  // Reads only; a list that grows before it is processed changes nothing.
   void walk_pending_lists(std::size_t begin, std::size_t end)
   {
     Index cursor[walk_block];
@@ -1184,7 +1185,8 @@ private:
     // overlap its own (there its distance is that of a real path): a window it beats on
     // the whole overlap is dropped if the overlap covers it, else cut back to the part
     // outside (if that is one end).  One source: 5-9 % fewer windows on bunny00,
-    // armadillo, refined_elephant (44K-178K vertices), 0-4 % faster; distances identical.
+    // armadillo and refined_elephant (26K-44K vertices), 6 % at 178K, 12 % at 711K;
+    // 0-4 % faster below 178K, 2 s of 21.9 at 711K; distances identical.
     Window first{};
     if(imin < n) first = m_windows[m_batch[imin]];   // (a copy: its slot may be reused below)
     for(std::size_t i = 0; i < n; ++i) {
