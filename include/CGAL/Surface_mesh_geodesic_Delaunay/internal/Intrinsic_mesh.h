@@ -128,7 +128,7 @@ public:
     }
     std::vector<char>().swap(m_length_set);
     compute_face_and_vertex_data();
-    release_pages(m_scratch.data(), m_scratch.capacity() * sizeof(Index));
+    release_pages_of(m_scratch);
   }
 
   std::size_t number_of_vertices() const { return m_nv; }
@@ -390,7 +390,7 @@ private:
   template <class T>
   static void release_temporary(std::vector<T>& v)
   {
-    release_pages(v.data(), v.capacity() * sizeof(T));
+    release_pages_of(v);
     std::vector<T>().swap(v);
   }
 

@@ -64,6 +64,13 @@ inline void release_pages(void* p, std::size_t bytes)
 #endif
 }
 
+/// gives back the pages of `v`'s whole storage (its capacity); `v` keeps its block and size
+template <class T, class A>
+void release_pages_of(std::vector<T, A>& v)
+{
+  release_pages(v.data(), v.capacity() * sizeof(T));
+}
+
 /// `v.assign(n, value)`, the storage prefaulted first when it has to be allocated
 template <class T, class A>
 void assign_prefaulted(std::vector<T, A>& v, std::size_t n, const T& value)

@@ -736,7 +736,7 @@ private:
     if(m_all_touched) return;
     if(m_touched_halfedges.size() >= m_hstate.size() / 4) {
       m_all_touched = true;
-      release_pages(m_touched_halfedges.data(), m_touched_halfedges.capacity() * sizeof(Index));
+      release_pages_of(m_touched_halfedges);
       m_touched_halfedges.clear();
       return;
     }
