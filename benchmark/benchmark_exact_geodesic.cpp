@@ -23,7 +23,10 @@
 // misses the nearest source, see test_exact_geodesic.cpp: a large value there
 // is investigated by the tests, not here).
 // SMGD_BENCHMARK_REPEATS sets the repeats (default 3; SMSP runs once when a
-// single run of it takes more than 5 s).
+// single run of it takes more than 5 s).  Where SMSP is repeated, the two run
+// in turns (ours, SMSP, ours, ...: this machine's speed drifts by tens of
+// percent within minutes), and "time ratio in turns" is the median of the
+// pairs' ours / SMSP.
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 
@@ -130,7 +133,7 @@ int main(int argc, char** argv)
   }
 
   smgd_bench::Comparison_table table("exact geodesic distances, all vertices (one thread)",
-                                     {"vertices", "sources", "windows", "max rel diff", "edge Dijkstra"},
+                                     {"vertices", "sources", "windows", "max rel diff", "edge Dijkstra", "time ratio in turns"},
                                      "ours", "SMSP");
   for(const Row& row : rows) {
     const std::string label = row.mesh + (row.loop ? " +" + std::to_string(row.loop) + " Loop" : "");
@@ -152,19 +155,18 @@ int main(int argc, char** argv)
       std::vector<std::size_t> ours_l(num_vertices(mesh));
       std::size_t windows = 0;
 
-      const smgd_bench::Measurement ours = smgd_bench::measure([&] {
+      auto ours_run = [&] {
         SMGD::Exact_geodesic_distances_3<Mesh> g(mesh);
         g.add_sources(sources);
         g.distances(CGAL::make_property_map(ours_d));
         g.nearest_sources(CGAL::make_property_map(ours_l));
         windows = g.statistics().windows_created;
-      }, repeats);
-      const smgd_bench::Measurement floor = smgd_bench::measure([&] { graph.run(sources, floor_d); }, repeats);
-      if(n == 1) one_source_seconds.emplace_back(label, ours.median_seconds);
+      };
       // (SMSP from one source on the 711K mesh would take tens of minutes: never run)
       const bool smsp_here = row.smsp && !(row.loop > 0 && n == 1);
 
-      smgd_bench::Measurement reference;
+      smgd_bench::Measurement ours, reference;
+      double paired_ratio = -1;
       std::string diff = "-";
       if(smsp_here) {
         auto smsp_run = [&] {
@@ -176,7 +178,15 @@ int main(int argc, char** argv)
         const auto t0 = std::chrono::steady_clock::now();
         reference = smgd_bench::measure(smsp_run, 1);
         const double once = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if(once < 5 && repeats > 1) reference = smgd_bench::measure(smsp_run, repeats);
+        if(once < 5 && repeats > 1) {
+          // in turns, so that both sides of the ratio run in the same minutes
+          const smgd_bench::Interleaved_measurement both = smgd_bench::measure_interleaved(ours_run, smsp_run, repeats);
+          ours = both.ours;
+          reference = both.reference;
+          paired_ratio = both.median_pair_ratio;
+        } else {
+          ours = smgd_bench::measure(ours_run, repeats);
+        }
         double max_rel = 0;
         for(vertex_descriptor v : vertices(mesh))
           if(smsp_d[v] > 0) max_rel = std::max(max_rel, std::abs(ours_d[v] - smsp_d[v]) / smsp_d[v]);
@@ -185,11 +195,15 @@ int main(int argc, char** argv)
         s << std::scientific << max_rel;
         diff = s.str();
       } else {
+        ours = smgd_bench::measure(ours_run, repeats);
         reference.median_seconds = -1;
         reference.peak_bytes = -1;
       }
+      const smgd_bench::Measurement floor = smgd_bench::measure([&] { graph.run(sources, floor_d); }, repeats);
+      if(n == 1) one_source_seconds.emplace_back(label, ours.median_seconds);
       table.add_row(label, {std::to_string(num_vertices(mesh)), std::to_string(n), std::to_string(windows), diff,
-                            smgd_bench::format_seconds(floor.median_seconds)},
+                            smgd_bench::format_seconds(floor.median_seconds),
+                            paired_ratio > 0 ? smgd_bench::format_ratio(paired_ratio, 1.) : "-"},
                     ours, reference);
       std::cerr << label << " / " << n << " sources: ours " << ours.median_seconds << " s\n";
     }

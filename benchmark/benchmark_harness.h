@@ -108,6 +108,43 @@ inline std::size_t repeats_from_environment(std::size_t fallback)
   return fallback;
 }
 
+namespace detail {
+
+// one timed run of `run()` whose time is appended to `seconds` and whose peak memory is
+// folded into `m` (see the top of this file)
+template <typename Run>
+void measure_once(Run&& run, Measurement& m, std::vector<double>& seconds)
+{
+  ::malloc_trim(0);
+  const std::int64_t before = proc_status_bytes("VmRSS");
+  m.peak_is_per_run = reset_peak_rss() && m.peak_is_per_run;
+
+  const auto start = std::chrono::steady_clock::now();
+  run();
+  const auto stop = std::chrono::steady_clock::now();
+
+  const std::int64_t high_water_mark = proc_status_bytes("VmHWM");
+  seconds.push_back(std::chrono::duration<double>(stop - start).count());
+  if(before >= 0 && high_water_mark >= 0)
+    m.peak_bytes = std::max(m.peak_bytes, std::max<std::int64_t>(high_water_mark - before, 0));
+}
+
+inline double median_of(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return (n % 2 == 1) ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+inline void summarise(Measurement& m, const std::vector<double>& seconds)
+{
+  m.median_seconds = median_of(seconds);
+  m.min_seconds = *std::min_element(seconds.begin(), seconds.end());
+  m.max_seconds = *std::max_element(seconds.begin(), seconds.end());
+}
+
+} // namespace detail
+
 /// runs `run()` `repeats` times (at least once) and measures it (see the top of this file)
 template <typename Run>
 Measurement measure(Run&& run, std::size_t repeats)
@@ -116,26 +153,40 @@ Measurement measure(Run&& run, std::size_t repeats)
   m.repeats = std::max<std::size_t>(repeats, 1);
   std::vector<double> seconds;
   for(std::size_t i = 0; i < m.repeats; ++i)
-  {
-    ::malloc_trim(0);
-    const std::int64_t before = detail::proc_status_bytes("VmRSS");
-    m.peak_is_per_run = detail::reset_peak_rss() && m.peak_is_per_run;
-
-    const auto start = std::chrono::steady_clock::now();
-    run();
-    const auto stop = std::chrono::steady_clock::now();
-
-    const std::int64_t high_water_mark = detail::proc_status_bytes("VmHWM");
-    seconds.push_back(std::chrono::duration<double>(stop - start).count());
-    if(before >= 0 && high_water_mark >= 0)
-      m.peak_bytes = std::max(m.peak_bytes, std::max<std::int64_t>(high_water_mark - before, 0));
-  }
-  std::sort(seconds.begin(), seconds.end());
-  const std::size_t n = seconds.size();
-  m.median_seconds = (n % 2 == 1) ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
-  m.min_seconds = seconds.front();
-  m.max_seconds = seconds.back();
+    detail::measure_once(run, m, seconds);
+  detail::summarise(m, seconds);
   return m;
+}
+
+/// Two codes measured in turns: ours, reference, ours, reference, ... `repeats` times each.
+/// On a machine whose speed drifts by tens of percent within minutes (ours does), two medians
+/// taken one after the other compare two different machines; in turns, every pair of runs
+/// shares the same minute.  `median_pair_ratio` is the median over the pairs of
+/// ours / reference.
+struct Interleaved_measurement
+{
+  Measurement ours, reference;
+  double median_pair_ratio = -1.;
+};
+
+template <typename Ours, typename Reference>
+Interleaved_measurement measure_interleaved(Ours&& ours, Reference&& reference, std::size_t repeats)
+{
+  Interleaved_measurement r;
+  r.ours.repeats = r.reference.repeats = std::max<std::size_t>(repeats, 1);
+  std::vector<double> ours_seconds, reference_seconds, ratios;
+  for(std::size_t i = 0; i < r.ours.repeats; ++i)
+  {
+    detail::measure_once(ours, r.ours, ours_seconds);
+    detail::measure_once(reference, r.reference, reference_seconds);
+    if(reference_seconds.back() > 0.)
+      ratios.push_back(ours_seconds.back() / reference_seconds.back());
+  }
+  detail::summarise(r.ours, ours_seconds);
+  detail::summarise(r.reference, reference_seconds);
+  if(!ratios.empty())
+    r.median_pair_ratio = detail::median_of(ratios);
+  return r;
 }
 
 /// "12.3 ms", "4.56 s"
