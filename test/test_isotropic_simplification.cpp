@@ -20,6 +20,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Random.h>
@@ -405,6 +406,30 @@ TEST(Interface, bad_input_is_refused_with_a_message)
   EXPECT_FALSE(CGAL::is_valid_polygon_mesh(broken));
   EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(broken, out, P::number_of_vertices(4)); })
               .find("not a valid polygon mesh"), std::string::npos);
+  // a bow tie: two flat 4 x 4 grids sharing one corner (valid as a halfedge structure, but no
+  // 2-manifold output has its topology)
+  Mesh bow_tie;
+  std::vector<vertex_descriptor> shared_corner(1, bow_tie.add_vertex(Point(0, 0, 0)));
+  for(int side : {1, -1}) {
+    std::vector<vertex_descriptor> grid(25);
+    for(int i = 0; i < 5; ++i)
+      for(int j = 0; j < 5; ++j)
+        grid[5 * i + j] = (i == 0 && j == 0) ? shared_corner[0] : bow_tie.add_vertex(Point(side * i, side * j, 0));
+    for(int i = 0; i < 4; ++i)
+      for(int j = 0; j < 4; ++j) {
+        ASSERT_NE(bow_tie.add_face(grid[5 * i + j], grid[5 * (i + 1) + j], grid[5 * (i + 1) + j + 1]), Mesh::null_face());
+        ASSERT_NE(bow_tie.add_face(grid[5 * i + j], grid[5 * (i + 1) + j + 1], grid[5 * i + j + 1]), Mesh::null_face());
+      }
+  }
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(bow_tie));
+  ASSERT_TRUE(CGAL::Polygon_mesh_processing::is_non_manifold_vertex(shared_corner[0], bow_tie));
+  EXPECT_NE(message_of([&] { SMGD::isotropic_simplification(bow_tie, out, P::number_of_vertices(10)); })
+              .find("non-manifold vertex"), std::string::npos);
+  // split, it is two grids, and simplified
+  CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices(bow_tie);
+  const SMGD::Isotropic_simplification_result split = SMGD::isotropic_simplification(bow_tie, out, P::number_of_vertices(16));
+  EXPECT_TRUE(split.valid);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
 }
 
 // the output optimisation (flips and relaxation) keeps the topology and improves the shapes

@@ -26,6 +26,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
 
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -37,6 +38,7 @@
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -312,7 +314,8 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  * \return what was done: iterations, deviations, moves, repair, validity, times
  *
  * \pre `tm_in` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`) with at least one
- *      face; the number of vertices is at least 1 and at most the number of vertices of `tm_in`
+ *      face and no non-manifold vertex (`CGAL::Polygon_mesh_processing::non_manifold_vertices()`);
+ *      the number of vertices is at least 1 and at most the number of vertices of `tm_in`
  *      (checked: `std::invalid_argument`)
  */
 template <typename TriangleMesh, typename PolygonMesh,
@@ -342,6 +345,18 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   if(!CGAL::is_valid_polygon_mesh(tm_in))
     throw std::invalid_argument("isotropic simplification: the input is not a valid polygon mesh "
                                 "(CGAL::is_valid_polygon_mesh() fails)");
+  // A vertex where several fans of faces meet (a bow tie) has no disk around it: no 2-manifold
+  // output can have the input's topology, and the repair would insert samples in vain (measured:
+  // two copies of elephant sharing a vertex, 138 samples added, the result still invalid).  The
+  // check takes 3 ms on bunny00, 45 ms at 711K vertices.
+  {
+    std::vector<typename GT_graph::halfedge_descriptor> fans;   // one per fan of each such vertex
+    CGAL::Polygon_mesh_processing::non_manifold_vertices(tm_in, std::back_inserter(fans));
+    if(!fans.empty())
+      throw std::invalid_argument("isotropic simplification: the input has a non-manifold vertex (several fans "
+                                  "of faces meet there); split such vertices first, e.g. with "
+                                  "CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices()");
+  }
   const std::size_t nv = num_vertices(tm_in);
   const std::size_t default_count = (std::max)(std::size_t(4), nv / 10);
   const std::size_t wanted = choose_parameter(get_parameter(np_in, internal_np::number_of_vertices), default_count);
