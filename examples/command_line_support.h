@@ -10,6 +10,7 @@
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -367,6 +368,11 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   probe.close();
   std::vector<Point> points;
   polygons.clear();
+  // what polygon_soup_to_polygon_mesh() needs (PMP::is_polygon_soup_a_polygon_mesh()'s answer,
+  // 250-380 ms on bunny00 there, a few ms here)
+  auto manifold_soup = [](const std::vector<std::vector<std::size_t> >& soup, std::size_t n) {
+    return CGAL::Surface_mesh_geodesic_Delaunay::internal::is_oriented_manifold_soup(soup, n);
+  };
   check_ply_header(path);
   check_off_header(path);
   bool read = false;
@@ -410,18 +416,22 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
     PMP::repair_polygon_soup(points, polygons);
     if(polygons.empty()) throw Input_error("'" + path + "' has no face left after removing degenerate faces");
     refuse_repeated_vertices();
-    const std::vector<std::vector<std::size_t> > before = polygons;
-    const std::size_t points_before = points.size();
-    // false when points had to be duplicated (non-manifold vertices or edges)
-    const bool oriented = PMP::orient_polygon_soup(points, polygons);
-    report.orientation_changed = !oriented || points.size() != points_before || polygons != before;
+    // (an oriented manifold soup, the common case, is left as it is by orient_polygon_soup(),
+    // which takes 170 ms on bunny00)
+    if(!manifold_soup(polygons, points.size())) {
+      const std::vector<std::vector<std::size_t> > before = polygons;
+      const std::size_t points_before = points.size();
+      // false when points had to be duplicated (non-manifold vertices or edges)
+      const bool oriented = PMP::orient_polygon_soup(points, polygons);
+      report.orientation_changed = !oriented || points.size() != points_before || polygons != before;
+    }
     report.repaired = report.orientation_changed || points.size() != report.points_before_repair ||
                       polygons.size() != report.polygons_before_repair;
   }
   // without repair, `polygons` stays as in the file; the mesh may be built from reversed ones
   std::vector<std::vector<std::size_t> > oriented;
   const std::vector<std::vector<std::size_t> >* faces = &polygons;
-  if(!policy.repair && policy.orient && !PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+  if(!policy.repair && policy.orient && !manifold_soup(polygons, points.size())) {
     std::vector<Point> oriented_points = points;
     oriented = polygons;
     // orient_polygon_soup() only appends points (copies of non-manifold ones): none may come
@@ -431,7 +441,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
       faces = &oriented;
     }
   }
-  if(!PMP::is_polygon_soup_a_polygon_mesh(*faces))
+  if(!manifold_soup(*faces, points.size()))
     throw Input_error("'" + path + "' is not an oriented 2-manifold surface (non-manifold edges or vertices, "
                       "or faces with repeated vertices)");
   for(const auto& polygon : *faces)
@@ -440,7 +450,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   if(report.polygons_triangulated > 0) {
     triangles = fan_triangulated(points, *faces);
     faces = &triangles;
-    if(!PMP::is_polygon_soup_a_polygon_mesh(*faces))
+    if(!manifold_soup(*faces, points.size()))
       throw Input_error("'" + path + "': triangulating its polygons gave a non-manifold surface (a polygon's "
                         "diagonal is already an edge)");
   }

@@ -13,11 +13,15 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/vertex_angle_sums.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 
 #include <smgd_support/data.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -446,3 +450,64 @@ TEST(MeshData, UnreadableAndNonTriangleFilesGiveClearErrors)
 }
 
 } // namespace
+
+// ================================================================================================
+// Polygon soups
+// ================================================================================================
+
+// internal::is_oriented_manifold_soup() gives CGAL's answer (is_polygon_soup_a_polygon_mesh())
+// on real soups and on soups broken in each way the check knows: a reversed or repeated
+// polygon, a vertex used twice, an edge of three polygons, two fans at a vertex, and random
+// subsets of a mesh's faces (which pinch vertices and leave strips).
+TEST(PolygonSoup, ManifoldCheckAgreesWithCgal)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef std::vector<std::vector<std::size_t> > Polygons;
+  std::size_t true_cases = 0, false_cases = 0;
+  auto agree = [&](const Polygons& polygons, std::size_t points, const std::string& what) {
+    const bool cgal = PMP::is_polygon_soup_a_polygon_mesh(polygons);
+    EXPECT_EQ(SMGD::internal::is_oriented_manifold_soup(polygons, points), cgal) << what;
+    ++(cgal ? true_cases : false_cases);
+  };
+  for(const std::string name : {"elephant", "mech-holes-shark", "blobby_3cc", "knot1"}) {
+    Surface_mesh m;
+    smgd_support::read_mesh(name, m);
+    std::vector<Point_3> points;
+    Polygons polygons;
+    PMP::polygon_mesh_to_polygon_soup(m, points, polygons);
+    const std::size_t n = points.size();
+    agree(polygons, n, name);
+    Polygons reversed = polygons;
+    std::reverse(reversed[7].begin(), reversed[7].end());
+    agree(reversed, n, name + ", a polygon reversed");
+    Polygons repeated = polygons;
+    repeated.push_back(polygons[3]);
+    agree(repeated, n, name + ", a polygon twice");
+    Polygons twice = polygons;
+    twice[5][1] = twice[5][0];
+    agree(twice, n, name + ", a vertex twice in a polygon");
+    Polygons third = polygons;   // a third polygon on the edge (0, 1) of polygon 0, to a new point
+    third.push_back({polygons[0][1], polygons[0][0], n});
+    agree(third, n + 1, name + ", an edge of three polygons");
+    Polygons pinned = polygons;  // a separate triangle through vertex 0: two fans there
+    pinned.push_back({polygons[0][0], n, n + 1});
+    agree(pinned, n + 2, name + ", a second fan at a vertex");
+    Polygons quad = polygons;
+    quad.push_back({n, n + 1, n + 2, n + 3});
+    agree(quad, n + 5, name + ", a separate quad and an isolated point");
+    CGAL::Random random(11);
+    for(int trial = 0; trial < 20; ++trial) {
+      Polygons part;
+      const double keep = random.get_double(0.3, 0.99);
+      for(const auto& polygon : polygons)
+        if(random.get_double() < keep) part.push_back(polygon);
+      agree(part, n, name + ", random faces " + std::to_string(trial));
+    }
+  }
+  agree(Polygons(), 0, "empty");
+  agree(Polygons(1, std::vector<std::size_t>{0, 1}), 2, "a polygon of two vertices");
+  // both answers occur (else the comparison proves little)
+  EXPECT_GE(true_cases, 8u);
+  EXPECT_GE(false_cases, 24u);
+}
+

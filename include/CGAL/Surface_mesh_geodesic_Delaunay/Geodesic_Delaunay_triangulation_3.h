@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Delaunay_combinatorics.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Voronoi_edges.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
 
@@ -530,12 +531,12 @@ public:
       }
       polygons.push_back(p);
     }
-    if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons)) {
+    if(!internal::is_oriented_manifold_soup(polygons, points.size())) {
       internal::GD_orientation_visitor visitor;
       visitor.origin = &origin;
       CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
       origin.resize(points.size(), internal::gd_none);
-      if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+      if(!internal::is_oriented_manifold_soup(polygons, points.size()))
         throw std::runtime_error("geodesic Delaunay triangulation: the dual could not be made a polygon mesh");
     }
 
