@@ -22,6 +22,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
@@ -492,6 +493,50 @@ TEST(Geodesic_Voronoi, moving_samples_equals_relabelling_from_scratch)
 }
 
 // ------------------------------------------------------------------ the defect report
+
+// A bow tie (two flat 20 x 20 grids sharing one corner, a valid halfedge structure): reported
+// invalid, also after repair() (no dual of the samples can have the input's topology there),
+// and still extracted as a polygon mesh; once the vertex is split, repair() makes it valid.
+TEST(Geodesic_Delaunay, a_bow_tie_stays_invalid_until_split)
+{
+  const int n = 20;
+  Mesh bow_tie;
+  const vertex_descriptor corner = bow_tie.add_vertex(Point(0, 0, 0));
+  for(int side : {1, -1}) {
+    std::vector<vertex_descriptor> grid((n + 1) * (n + 1));
+    for(int i = 0; i <= n; ++i)
+      for(int j = 0; j <= n; ++j)
+        grid[(n + 1) * i + j] = (i == 0 && j == 0) ? corner : bow_tie.add_vertex(Point(side * i, side * j, 0));
+    auto at = [&](int i, int j) { return grid[(n + 1) * i + j]; };
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) {
+        ASSERT_NE(bow_tie.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1)), Mesh::null_face());
+        ASSERT_NE(bow_tie.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1)), Mesh::null_face());
+      }
+  }
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(bow_tie));
+  ASSERT_TRUE(CGAL::Polygon_mesh_processing::is_non_manifold_vertex(corner, bow_tie));
+  const std::vector<vertex_descriptor> samples = random_samples(bow_tie, 60, 1);
+  DT pinched(bow_tie);
+  pinched.set_samples(samples);
+  EXPECT_FALSE(pinched.is_valid());
+  pinched.repair();
+  EXPECT_FALSE(pinched.is_valid());
+  Mesh out;
+  pinched.extract(out);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  EXPECT_GT(num_faces(out), 0u);
+
+  Mesh split = bow_tie;
+  CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices(split);
+  ASSERT_EQ(num_vertices(split), num_vertices(bow_tie) + 1);
+  DT two_grids(split);
+  two_grids.set_samples(samples);   // (the same indices: splitting appends the new vertex)
+  two_grids.repair();
+  EXPECT_TRUE(two_grids.is_valid());
+  ASSERT_EQ(two_grids.component_reports().size(), 2u);
+  for(const auto& r : two_grids.component_reports()) EXPECT_TRUE(r.valid);
+}
 
 TEST(Geodesic_Delaunay, defects_are_reported)
 {

@@ -111,7 +111,9 @@ struct GD_has_vertex_to_vertex_map
  * in at most one arc, every pair of neighbours sharing one connected boundary, and, per
  * component, the dual a 2-manifold with the input's Euler characteristic and number of border
  * loops.  `repair()` inserts samples (the farthest vertex of each offending cell) until the dual
- * is valid.
+ * is valid.  A vertex where several fans of faces meet (a bow tie) lies in a cell that is not a
+ * disk whatever the samples: such a mesh stays invalid, however many samples `repair()` adds;
+ * split those vertices first (`CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices()`).
  *
  * Samples added with `add_sample()` relabel only the vertices they win: one propagation from
  * the new sample on the current distance field, whose windows stop wherever an older sample is
