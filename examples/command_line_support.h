@@ -10,10 +10,11 @@
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/boost/graph/helpers.h>
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 
 #include <algorithm>
 #include <array>
