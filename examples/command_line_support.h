@@ -370,7 +370,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   std::vector<Point> points;
   polygons.clear();
   // what polygon_soup_to_polygon_mesh() needs (PMP::is_polygon_soup_a_polygon_mesh()'s answer,
-  // 250-380 ms on bunny00 there, a few ms here)
+  // 250-470 ms on bunny00 there, 36 ms here)
   auto manifold_soup = [](const std::vector<std::vector<std::size_t> >& soup, std::size_t n) {
     return CGAL::Surface_mesh_geodesic_Delaunay::internal::is_oriented_manifold_soup(soup, n);
   };

@@ -26,11 +26,11 @@ namespace internal {
  * `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()` may build it: the answer of
  * `CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh()` (CGAL 5.5), which it
  * replaces because it is slow: 250-380 ms on bunny00's 70K triangles (a tree of edges and a
- * set per vertex), where this takes linear time (edges by first vertex, a union-find).  True when every polygon has 3 or
- * more vertices and none twice, no directed edge belongs to two polygons (so an edge has at
- * most two polygons, of opposite orientations), and the polygons around each vertex form one
- * fan: connected through the edges at the vertex that two polygons share.  Isolated points are
- * allowed.  The indices must be below `number_of_points`.
+ * set per vertex), where this takes linear time (edges by first vertex, a union-find).  True
+ * when every polygon has 3 or more vertices and none twice, no directed edge belongs to two
+ * polygons (so an edge has at most two polygons, of opposite orientations), and the polygons
+ * around each vertex form one fan: connected through the edges at the vertex that two polygons
+ * share.  Isolated points are allowed.  The indices must be below `number_of_points`.
  */
 template <class PolygonRange>
 bool is_oriented_manifold_soup(const PolygonRange& polygons, std::size_t number_of_points)
@@ -45,14 +45,16 @@ bool is_oriented_manifold_soup(const PolygonRange& polygons, std::size_t number_
     first_corner.push_back(first_corner.back() + n);
   }
   const std::size_t corners = first_corner.back();
-  std::vector<std::size_t> vertex_of_corner(corners), polygon_of_corner(corners);
+  // per corner, its vertex and the corner after it in its polygon (the edge from the first
+  // corner's vertex to the second's)
+  std::vector<std::size_t> vertex_of_corner(corners), next_corner(corners);
   std::size_t j = 0;
   for(const auto& polygon : polygons) {
     std::size_t c = first_corner[j];
     for(auto it = polygon.begin(); it != polygon.end(); ++it, ++c) {
       if(std::size_t(*it) >= number_of_points) return false;
       vertex_of_corner[c] = std::size_t(*it);
-      polygon_of_corner[c] = j;
+      next_corner[c] = c + 1 < first_corner[j + 1] ? c + 1 : first_corner[j];
     }
     // a vertex twice in one polygon (small polygons: a quadratic scan)
     for(std::size_t a = first_corner[j]; a < first_corner[j + 1]; ++a)
@@ -60,11 +62,6 @@ bool is_oriented_manifold_soup(const PolygonRange& polygons, std::size_t number_
         if(vertex_of_corner[a] == vertex_of_corner[b]) return false;
     ++j;
   }
-  // the corner that follows corner c in its polygon: its edge runs from c's vertex to it
-  auto next_corner = [&](std::size_t c) {
-    const std::size_t p = polygon_of_corner[c];
-    return c + 1 < first_corner[p + 1] ? c + 1 : first_corner[p];
-  };
   // the directed edges by their first vertex (compressed rows: each corner is the edge from its
   // vertex to the next corner's); a directed edge met twice is a fold or an edge of three or
   // more polygons
@@ -77,7 +74,7 @@ bool is_oriented_manifold_soup(const PolygonRange& polygons, std::size_t number_
   }
   // each row sorted by the edges' second vertex (O(n log valence), also for a vertex of
   // very high valence), then a repeated edge is two neighbours in its row
-  auto head = [&](std::size_t c) { return vertex_of_corner[next_corner(c)]; };
+  auto head = [&](std::size_t c) { return vertex_of_corner[next_corner[c]]; };
   for(std::size_t v = 0; v < number_of_points; ++v) {
     const auto first = out_corner.begin() + std::ptrdiff_t(out_begin[v]), last = out_corner.begin() + std::ptrdiff_t(out_begin[v + 1]);
     std::sort(first, last, [&](std::size_t a, std::size_t b) { return head(a) < head(b); });
@@ -95,14 +92,14 @@ bool is_oriented_manifold_soup(const PolygonRange& polygons, std::size_t number_
   for(std::size_t c = 0; c < corners; ++c) {
     // polygon P runs from -> to through corners c (at `from`) and next(c) (at `to`); the edge
     // is shared when a corner d at `to` starts the edge back to `from`
-    const std::size_t from = vertex_of_corner[c], to = vertex_of_corner[next_corner(c)];
+    const std::size_t from = vertex_of_corner[c], to = vertex_of_corner[next_corner[c]];
     if(from > to) continue;   // each shared edge once
     const auto first = out_corner.begin() + std::ptrdiff_t(out_begin[to]), last = out_corner.begin() + std::ptrdiff_t(out_begin[to + 1]);
     const auto twin = std::lower_bound(first, last, from, [&](std::size_t d, std::size_t v) { return head(d) < v; });
     if(twin == last || head(*twin) != from) continue;   // a border edge
     const std::size_t d = *twin;
-    join(c, next_corner(d));   // the corners at `from`
-    join(next_corner(c), d);   // the corners at `to`
+    join(c, next_corner[d]);   // the corners at `from`
+    join(next_corner[c], d);   // the corners at `to`
   }
   std::vector<std::size_t> fan_of_vertex(number_of_points, corners);   // `corners`: no corner yet
   for(std::size_t c = 0; c < corners; ++c) {
