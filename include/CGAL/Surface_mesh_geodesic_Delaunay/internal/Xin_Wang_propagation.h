@@ -119,6 +119,13 @@ class alignas(64) Xin_Wang_propagation
       (*this)[Index(m_size)] = w;
       ++m_size;
     }
+    // appends `n` slots (a power of two up to a block, so never across blocks) and returns the first
+    Index push_back_chunk(std::size_t n)
+    {
+      const Index first = Index(m_size);
+      for(std::size_t i = 0; i < n; ++i) push_back(Window());
+      return first;
+    }
   };
 
 public:
@@ -240,6 +247,7 @@ public:
       throw std::invalid_argument("exact geodesics: the set of sources is empty");
     reset_results();
     m_stats = Statistics();
+    choose_chunk_size(m_vertex_sources.size() + m_face_sources.size());
     for(const auto& vs : m_vertex_sources) {
       relax_vertex(vs.first, 0., vs.second, null_index);
       push_vertex_event(vs.first, 0.);  // sources emit even when not saddles
@@ -304,6 +312,7 @@ public:
         throw std::invalid_argument("exact geodesics: source vertex is not a vertex of the mesh");
     reset_run_scratch();   // not the distances: they are the field
     m_stats = Statistics();
+    m_chunk_shift = 0;   // (a few short lists; 8-slot chunks: bunny00 -> 2,000 within noise)
     m_improved.clear();
     if(++m_field_run == 0) { std::fill(m_field_stamp.begin(), m_field_stamp.end(), 0); m_field_run = 1; }
     m_incremental = true;
@@ -367,7 +376,8 @@ private:
           Halfedge_state& hs = m_hstate[h];
           for(Index id = hs.pending_head(); id != no_window; ) {
             const Index next = m_windows[id].next;
-            release(id);   // (links it into the free list through `next`)
+            --m_live;
+            if(is_chunk_start(id)) release_chunk(id);   // (links it into the free list through `next`)
             id = next;
           }
           hs.set_pending_head(no_window);
@@ -512,7 +522,7 @@ private:
     for(Index h : m_slotted_halfedges) m_halfedge_slot[h] = 0;
     m_slotted_halfedges.clear();
     m_windows.clear();
-    m_free_head = no_window;
+    m_free_head = m_free_chunk = no_window;
     m_kept.clear();
     m_halfedge_window_begin.clear();
     m_halfedge_windows.clear();
@@ -589,9 +599,14 @@ private:
       if(head != no_window) cursor[active++] = head;
     }
     std::size_t links = 0;
+    const Index mask = Index(chunk_size() - 1);
     while(active > 0) {
       for(std::size_t a = 0; a < active; ) {
-        const Index next = m_windows[cursor[a]].next;
+        // a chunk's slots up to the cursor are the list's next windows: fetched together,
+        // then on to the chunk after it
+        const Index first = cursor[a] & ~mask;
+        for(Index k = first + 1; k <= cursor[a]; ++k) prefetch(&m_windows[k]);
+        const Index next = m_windows[first].next;
         if(next == no_window) cursor[a] = cursor[--active];
         else { cursor[a++] = next; ++links; }
       }
@@ -668,6 +683,49 @@ private:
   {
     --m_live;
     if(!m_keep_windows) { m_windows[id].next = m_free_head; m_free_head = id; }
+  }
+
+  // Batched modes: the windows of a halfedge's pending list lie in chunks of
+  // 2^m_chunk_shift consecutive slots, filled from slot 0 up, the newest (the
+  // list's head) last; a list owns its chunks until it is consumed whole.  The
+  // list's walk then reads a few adjacent cache lines per miss instead of one
+  // (see walk_pending_lists()).  With one slot a chunk this is the free list of
+  // windows.  The windows come out in the same order either way: the results
+  // do not depend on the chunk size.
+  Index allocate_in_list(const Window& w, Index head)
+  {
+    ++m_stats.windows_created;
+    ++m_live;
+    m_stats.max_live_windows = std::max(m_stats.max_live_windows, m_live);
+    Index id;
+    if(head != no_window && !is_chunk_start(head + 1)) id = head + 1;  // the head's chunk has room
+    else if(m_free_chunk != no_window) { id = m_free_chunk; m_free_chunk = m_windows[id].next; }
+    else {
+      if(m_windows.size() + chunk_size() > std::size_t(no_window))
+        throw std::length_error("exact geodesics: too many windows");
+      id = m_windows.push_back_chunk(chunk_size());
+    }
+    m_windows[id] = w;
+    return id;
+  }
+
+  // Long lists want long chunks; but every list has a partly empty chunk, and with many
+  // sources the front is long and its lists short.  (Called with the pool empty: the chunks
+  // of a run are all aligned to their size.)
+  void choose_chunk_size(std::size_t sources)
+  {
+    m_chunk_shift = m_mesh.number_of_vertices() >= 1000 * sources ? 3 : 0;
+  }
+
+  std::size_t chunk_size() const { return std::size_t(1) << m_chunk_shift; }
+  bool is_chunk_start(Index id) const { return (id & ((Index(1) << m_chunk_shift) - 1)) == 0; }
+
+  // `first`: a chunk's slot 0.  Kept windows are never reused (their ids are kept).
+  void release_chunk(Index first)
+  {
+    if(m_keep_windows) return;
+    m_windows[first].next = m_free_chunk;
+    m_free_chunk = first;
   }
 
   void push(float key, Index id)
@@ -1045,10 +1103,10 @@ private:
     const double key = window_key(w);
     if(key > m_max_distance) return;
     if(key >= m_cut) { m_dropped_min = std::min(m_dropped_min, key); return; }  // see run_queue()
-    const Index id = allocate(w);
     touch_halfedge(h);
     Halfedge_state& hs = m_hstate[h];
     const Index head = hs.pending_head();
+    const Index id = allocate_in_list(w, head);
     const float batch = head == no_window ? std::numeric_limits<float>::infinity() : m_windows[head].batch_key;
     const float lower = key_of(key);
     Window& added = m_windows[id];
@@ -1127,8 +1185,13 @@ private:
     const Index head = hs.pending_head();
     if(head == no_window || key != m_windows[head].batch_key) return;  // stale
     m_batch.clear();
-    for(Index id = head; id != no_window; id = m_windows[id].next) m_batch.push_back(id);
+    m_batch_chunks.clear();
+    for(Index id = head; id != no_window; id = m_windows[id].next) {
+      m_batch.push_back(id);
+      if(is_chunk_start(id)) m_batch_chunks.push_back(id);
+    }
     hs.set_pending_head(no_window);
+    m_live -= m_batch.size();
 
     // vertex filters with the current bounds (what they read about the face
     // ahead and the face behind, once for the batch)
@@ -1148,7 +1211,6 @@ private:
       const Window& w = m_windows[id];
       if(survives_edge_ends(w, L, D1, D2) && !dominated_by_point(w, cx, cy, Dc) && !dominated_by_point(w, bx, by, Db))
         m_batch[n++] = id;
-      else release(id);
     }
     m_batch.resize(n);
 
@@ -1188,21 +1250,20 @@ private:
     // armadillo and refined_elephant (26K-44K vertices), 6 % at 178K, 12 % at 711K;
     // 0-4 % faster below 178K, 2 s of 21.9 at 711K; distances identical.
     Window first{};
-    if(imin < n) first = m_windows[m_batch[imin]];   // (a copy: its slot may be reused below)
+    if(imin < n) first = m_windows[m_batch[imin]];
     for(std::size_t i = 0; i < n; ++i) {
       const Index id = m_batch[i];
       Window w = m_windows[id];
       if(imin < n && i != imin) {
         const double a = std::max(w.b0, first.b0), b = std::min(w.b1, first.b1);
         if(a < b && dominated_on(w, a, b, first.sx, first.sy, first.sigma)) {
-          if(a <= w.b0 && b >= w.b1) { release(id); continue; }
+          if(a <= w.b0 && b >= w.b1) continue;
           if(a <= w.b0) w.b0 = b;
           else if(b >= w.b1) w.b1 = a;
         }
       }
       ++m_stats.windows_propagated;
       if(m_keep_windows) { m_windows[id].b0 = w.b0; m_windows[id].b1 = w.b1; m_kept.push_back(id); }
-      else release(id);
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
       if(!(left && right) && grazes_apex(w, xs, L)) relax_grazed_apex(w, id, h, cx, cy);
@@ -1210,6 +1271,7 @@ private:
       if(left) make_child(w, id, Intrinsic_mesh::prev(h), xs, true, L, cx, cy);
       if(right) make_child(w, id, Intrinsic_mesh::next(h), xs, false, L, cx, cy);
     }
+    for(Index c : m_batch_chunks) release_chunk(c);   // (not before: the batch reads its windows to the end)
   }
 
   // Child of `w` over the face edge `e` (prev(h): apex -> source(h), or next(h):
@@ -1515,7 +1577,7 @@ private:
   // queries: per halfedge 0, or 1 + its slot in m_halfedge_window_begin (allocated by the
   // first run that keeps windows)
   std::vector<Index> m_halfedge_slot, m_slotted_halfedges;
-  std::vector<Index> m_batch;
+  std::vector<Index> m_batch, m_batch_chunks;
   std::vector<double> m_batch_xs;
   Algorithm m_algorithm = BUCKETED;
   // Tuning, measured on bunny00 / refined_elephant / armadillo with 1, 100 and
@@ -1526,7 +1588,9 @@ private:
   int m_offer_filter = 1;
 
   Window_pool m_windows;
-  Index m_free_head = no_window;   // released windows, linked through Window::next
+  Index m_free_head = no_window;   // ICH: released windows, linked through Window::next
+  Index m_free_chunk = no_window;  // batched modes: released chunks, linked through the first slot's Window::next
+  unsigned m_chunk_shift = 0;      // see allocate_in_list()
   std::vector<Index> m_kept;
   std::vector<Index> m_vertex_parent;
   std::vector<Index> m_halfedge_window_begin, m_halfedge_windows;
