@@ -16,6 +16,8 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 
+#include "plain_off_reader.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -376,8 +378,11 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   };
   check_ply_header(path);
   check_off_header(path);
-  bool read = false;
-  try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
+  // a plain text OFF file through the fast path (what it is not sure of, CGAL reads)
+  const bool off = path.size() > 4 && path.compare(path.size() - 4, 4, ".off") == 0;
+  bool read = off && read_plain_text_off(path, points, polygons);
+  if(!read)
+    try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
   if(!read) throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");
   if(points.empty()) throw Input_error("'" + path + "' has no vertex");
   if(polygons.empty()) throw Input_error("'" + path + "' has no face (a point set or polylines, not a surface)");

@@ -16,8 +16,10 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Polygon_soup_check.h>
 
 #include <smgd_support/data.h>
+#include "../examples/plain_off_reader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
@@ -32,9 +34,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -509,5 +513,89 @@ TEST(PolygonSoup, ManifoldCheckAgreesWithCgal)
   // both answers occur (else the comparison proves little)
   EXPECT_GE(true_cases, 8u);
   EXPECT_GE(false_cases, 24u);
+}
+
+// The command-line programs' fast path for plain text OFF files: on CGAL's own meshes it reads
+// exactly what CGAL's reader reads, and a file in any form it is not sure of is declined, never
+// read differently.  Each variant is written to a file and read both ways: whenever the fast
+// path accepts, the two must agree; when it declines, nothing may be left half-read.
+TEST(PlainOffReader, ReadsWhatCgalReadsOrDeclines)
+{
+  typedef std::vector<std::vector<std::size_t> > Polygons;
+  auto read_both = [](const std::string& path, bool& fast_accepted) {
+    std::vector<Point_3> p1, p2;
+    Polygons f1, f2;
+    bool cgal = false;
+    try { cgal = CGAL::IO::read_polygon_soup(path, p1, f1); } catch(...) { cgal = false; }
+    fast_accepted = smgd_cli::read_plain_text_off(path, p2, f2);
+    if(!fast_accepted) return p2.empty() && f2.empty();
+    return cgal && p1 == p2 && f1 == f2;
+  };
+  std::size_t accepted = 0;
+  std::string plain;   // the text of a real file, for the variants
+  for(const std::string name : {"bunny00", "elephant", "mech-holes-shark", "knot1", "blobby_3cc"}) {
+    const std::string path = smgd_support::find_mesh(name);
+    bool fast = false;
+    EXPECT_TRUE(read_both(path, fast)) << name;
+    EXPECT_TRUE(fast) << name << " is a plain OFF file: the fast path should take it";
+    accepted += fast;
+    if(name == "elephant") {
+      std::ifstream in(path, std::ios::binary);
+      plain.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+  }
+  ASSERT_EQ(plain.compare(0, 4, "OFF\n"), 0);
+  // the first vertex line and the first face line of the file
+  const std::size_t counts_end = plain.find('\n', 4);
+  const std::size_t vertex_begin = plain.find_first_not_of(" \t\r\n", counts_end);
+  const std::size_t vertex_end = plain.find('\n', vertex_begin);
+  const std::size_t face_begin = plain.find("\n3 ", vertex_end) + 1;
+  const std::size_t face_end = plain.find('\n', face_begin);
+  ASSERT_NE(face_end, std::string::npos);
+  auto with_vertex_line = [&](const std::string& line) {
+    return plain.substr(0, vertex_begin) + line + plain.substr(vertex_end);
+  };
+  auto with_face_line = [&](const std::string& line) {
+    return plain.substr(0, face_begin) + line + plain.substr(face_end);
+  };
+  std::string crlf;
+  for(char c : plain) { if(c == '\n') crlf += '\r'; crlf += c; }
+  const std::vector<std::pair<std::string, std::string> > variants = {
+    {"a comment line", "# made by hand\n" + plain},
+    {"a comment after the counts", plain.substr(0, counts_end) + " # counts" + plain.substr(counts_end)},
+    {"COFF", "C" + plain},
+    {"the counts on the keyword's line", "OFF " + plain.substr(4)},
+    {"a vertex with a colour", with_vertex_line("0.1 0.2 0.3 255 0 0")},
+    {"a vertex with two coordinates", with_vertex_line("0.1 0.2")},
+    {"a coordinate with a plus sign", with_vertex_line("+0.1 0.2 0.3")},
+    {"a hexadecimal coordinate", with_vertex_line("0x1p-3 0.2 0.3")},
+    {"an infinite coordinate", with_vertex_line("inf 0.2 0.3")},
+    {"exponents", with_vertex_line("1e-1 2.5E+0 -3e0")},
+    {"a face with a colour", with_face_line("3 0 1 2 255 0 0")},
+    {"a face of four", with_face_line("4 0 1 2 3")},
+    {"a face of two", with_face_line("2 0 1")},
+    {"a face with a negative index", with_face_line("3 -1 1 2")},
+    {"a face with an index out of range", with_face_line("3 0 1 99999999")},
+    {"a face whose count is too large", with_face_line("4 0 1 2")},
+    {"a face of 16", with_face_line("16 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15")},
+    {"a face of 15", with_face_line("15 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14")},
+    {"text after the faces", plain + "3 0 1 2\n"},
+    {"CRLF line ends", crlf},
+    {"blank lines and tabs", "OFF\n\n" + plain.substr(4, counts_end - 4) + "\t\n" + plain.substr(counts_end)},
+    {"a truncated file", plain.substr(0, plain.size() / 2)},
+  };
+  const std::string path = "plain_off_reader_test.off";
+  std::size_t declined = 0;
+  for(const auto& variant : variants) {
+    { std::ofstream out(path, std::ios::binary); out << variant.second; }
+    bool fast = false;
+    EXPECT_TRUE(read_both(path, fast)) << variant.first << (fast ? ": read differently from CGAL" : ": left data behind");
+    accepted += fast;
+    declined += !fast;
+  }
+  std::remove(path.c_str());
+  // both outcomes occur (else the comparison proves little)
+  EXPECT_GE(accepted, 8u);
+  EXPECT_GE(declined, 12u);
 }
 
