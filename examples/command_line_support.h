@@ -415,6 +415,7 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
     }
   };
   Read_report report;
+  bool polygons_are_manifold = false;   // known to be, `polygons` as they are now
   if(!policy.repair) refuse_repeated_vertices();
   if(policy.repair) {
     report.points_before_repair = points.size();
@@ -424,7 +425,8 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
     refuse_repeated_vertices();
     // (an oriented manifold soup, the common case, is left as it is by orient_polygon_soup(),
     // which takes 170 ms on bunny00)
-    if(!manifold_soup(polygons, points.size())) {
+    polygons_are_manifold = manifold_soup(polygons, points.size());
+    if(!polygons_are_manifold) {
       const std::vector<std::vector<std::size_t> > before = polygons;
       const std::size_t points_before = points.size();
       // false when points had to be duplicated (non-manifold vertices or edges)
@@ -437,7 +439,8 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   // without repair, `polygons` stays as in the file; the mesh may be built from reversed ones
   std::vector<std::vector<std::size_t> > oriented;
   const std::vector<std::vector<std::size_t> >* faces = &polygons;
-  if(!policy.repair && policy.orient && !manifold_soup(polygons, points.size())) {
+  if(!policy.repair && policy.orient) polygons_are_manifold = manifold_soup(polygons, points.size());
+  if(!policy.repair && policy.orient && !polygons_are_manifold) {
     std::vector<Point> oriented_points = points;
     oriented = polygons;
     // orient_polygon_soup() only appends points (copies of non-manifold ones): none may come
@@ -447,7 +450,9 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
       faces = &oriented;
     }
   }
-  if(!manifold_soup(*faces, points.size()))
+  // (the check is linear but not free: 0.65 s at 711K vertices, most of it page faults on its
+  // arrays, so not made twice)
+  if(!(faces == &polygons && polygons_are_manifold) && !manifold_soup(*faces, points.size()))
     throw Input_error("'" + path + "' is not an oriented 2-manifold surface (non-manifold edges or vertices, "
                       "or faces with repeated vertices)");
   for(const auto& polygon : *faces)
