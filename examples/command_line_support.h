@@ -380,7 +380,9 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   check_off_header(path);
   // a plain text OFF file through the fast path (what it is not sure of, CGAL reads)
   const bool off = path.size() > 4 && path.compare(path.size() - 4, 4, ".off") == 0;
-  bool read = off && read_plain_text_off(path, points, polygons);
+  bool read = false;
+  if(off)
+    try { read = read_plain_text_off(path, points, polygons); } catch(...) { read = false; }
   if(!read)
     try { read = CGAL::IO::read_polygon_soup(path, points, polygons); } catch(...) { read = false; }
   if(!read) throw Input_error("cannot read '" + path + "' (unknown extension or malformed file)");

@@ -83,7 +83,7 @@ inline bool decimal_token(const char* begin, const char* end, double& value)
 } // namespace plain_off_detail
 
 /// Reads `path` if it is a text OFF file whose first line is `OFF` alone, then a line of
-/// counts (vertices, faces, and optionally edges), one line of three coordinates per vertex,
+/// three counts (vertices, faces, edges), one line of three coordinates per vertex,
 /// one line `n i_1 ... i_n` (n >= 3, every index a vertex) per face and nothing after; no
 /// comments.  On any other file returns false, with `points` and `polygons` cleared.
 template <class Point>
@@ -108,10 +108,14 @@ bool read_plain_text_off(const std::string& path, std::vector<Point>& points,
   const char* e[max_tokens];
   std::size_t n = 0;
   if(!lines.next(max_tokens, b, e, n) || n != 1 || std::string(b[0], e[0]) != "OFF") return false;
+  // three counts, each an int: CGAL reads three ints whatever the line holds (with two, the
+  // third is taken from the first vertex line) and fails on a count beyond an int
   unsigned long long nv = 0, nf = 0, ne = 0;
-  if(!lines.next(max_tokens, b, e, n) || (n != 2 && n != 3)) return false;
-  if(!D::whole_token(b[0], e[0], nv) || !D::whole_token(b[1], e[1], nf) || (n == 3 && !D::whole_token(b[2], e[2], ne)))
+  if(!lines.next(max_tokens, b, e, n) || n != 3) return false;
+  if(!D::whole_token(b[0], e[0], nv) || !D::whole_token(b[1], e[1], nf) || !D::whole_token(b[2], e[2], ne))
     return false;
+  const unsigned long long int_max = 2147483647ull;
+  if(nv > int_max || nf > int_max || ne > int_max) return false;
   if(nv == 0 || nf == 0) return false;   // (CGAL's reader then decides what to report)
   // every vertex and face needs a line of at least 6 and 8 bytes: counts beyond that are not
   // allocated for (a forged header must not ask for gigabytes)

@@ -565,6 +565,8 @@ TEST(PlainOffReader, ReadsWhatCgalReadsOrDeclines)
     {"a comment after the counts", plain.substr(0, counts_end) + " # counts" + plain.substr(counts_end)},
     {"COFF", "C" + plain},
     {"the counts on the keyword's line", "OFF " + plain.substr(4)},
+    {"two counts", plain.substr(0, plain.find(' ', plain.find(' ', 4) + 1)) + plain.substr(counts_end)},
+    {"a count beyond an int", plain.substr(0, plain.find(' ', plain.find(' ', 4) + 1)) + " 2147483648" + plain.substr(counts_end)},
     {"a vertex with a colour", with_vertex_line("0.1 0.2 0.3 255 0 0")},
     {"a vertex with two coordinates", with_vertex_line("0.1 0.2")},
     {"a coordinate with a plus sign", with_vertex_line("+0.1 0.2 0.3")},

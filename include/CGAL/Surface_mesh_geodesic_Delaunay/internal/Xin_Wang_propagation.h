@@ -714,7 +714,9 @@ private:
   // of a run are all aligned to their size.)
   void choose_chunk_size(std::size_t sources)
   {
-    m_chunk_shift = m_mesh.number_of_vertices() >= 1000 * sources ? 3 : 0;
+    // (kept windows are never reused: a list's partly empty chunks would stay empty for good,
+    // +20 % of the pool from one source on bunny00)
+    m_chunk_shift = !m_keep_windows && m_mesh.number_of_vertices() >= 1000 * sources ? 3 : 0;
   }
 
   std::size_t chunk_size() const { return std::size_t(1) << m_chunk_shift; }
@@ -1191,7 +1193,6 @@ private:
       if(is_chunk_start(id)) m_batch_chunks.push_back(id);
     }
     hs.set_pending_head(no_window);
-    m_live -= m_batch.size();
 
     // vertex filters with the current bounds (what they read about the face
     // ahead and the face behind, once for the batch)
@@ -1211,6 +1212,7 @@ private:
       const Window& w = m_windows[id];
       if(survives_edge_ends(w, L, D1, D2) && !dominated_by_point(w, cx, cy, Dc) && !dominated_by_point(w, bx, by, Db))
         m_batch[n++] = id;
+      else --m_live;
     }
     m_batch.resize(n);
 
@@ -1257,13 +1259,14 @@ private:
       if(imin < n && i != imin) {
         const double a = std::max(w.b0, first.b0), b = std::min(w.b1, first.b1);
         if(a < b && dominated_on(w, a, b, first.sx, first.sy, first.sigma)) {
-          if(a <= w.b0 && b >= w.b1) continue;
+          if(a <= w.b0 && b >= w.b1) { --m_live; continue; }
           if(a <= w.b0) w.b0 = b;
           else if(b >= w.b1) w.b1 = a;
         }
       }
       ++m_stats.windows_propagated;
       if(m_keep_windows) { m_windows[id].b0 = w.b0; m_windows[id].b1 = w.b1; m_kept.push_back(id); }
+      else --m_live;   // (its slot is given back with its chunk, after the batch)
       const double xs = m_batch_xs[i];
       bool left = xs > w.b0, right = xs < w.b1;
       if(!(left && right) && grazes_apex(w, xs, L)) relax_grazed_apex(w, id, h, cx, cy);
