@@ -441,15 +441,17 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh,
   // without repair, `polygons` stays as in the file; the mesh may be built from reversed ones
   std::vector<std::vector<std::size_t> > oriented;
   const std::vector<std::vector<std::size_t> >* faces = &polygons;
-  if(!policy.repair && policy.orient) polygons_are_manifold = manifold_soup(polygons, points.size());
-  if(!policy.repair && policy.orient && !polygons_are_manifold) {
-    std::vector<Point> oriented_points = points;
-    oriented = polygons;
-    // orient_polygon_soup() only appends points (copies of non-manifold ones): none may come
-    if(PMP::orient_polygon_soup(oriented_points, oriented) && oriented_points.size() == points.size()) {
-      for(std::size_t j = 0; j < polygons.size(); ++j)
-        if(oriented[j] != polygons[j]) ++report.polygons_reversed;
-      faces = &oriented;
+  if(!policy.repair && policy.orient) {
+    polygons_are_manifold = manifold_soup(polygons, points.size());
+    if(!polygons_are_manifold) {
+      std::vector<Point> oriented_points = points;
+      oriented = polygons;
+      // orient_polygon_soup() only appends points (copies of non-manifold ones): none may come
+      if(PMP::orient_polygon_soup(oriented_points, oriented) && oriented_points.size() == points.size()) {
+        for(std::size_t j = 0; j < polygons.size(); ++j)
+          if(oriented[j] != polygons[j]) ++report.polygons_reversed;
+        faces = &oriented;
+      }
     }
   }
   // (the check is linear but not free: 0.65 s at 711K vertices, most of it page faults on its
