@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -224,6 +225,96 @@ TEST(Paper_rule, one_iteration_matches_a_brute_force_evaluation_with_SMSP)
     max_dev = std::max(max_dev, std::sqrt(var / double(nbr[i].size())) / mean);
   }
   EXPECT_NEAR(r.max_relative_deviation.front(), max_dev, 1e-9 * max_dev);
+}
+
+// ------------------------------------------------------------------ the labelling from the runs
+
+struct Labelling_check { bool certified; std::size_t radius_runs, label_differences; double largest_error; };
+
+// one paper-rule step from `start`, then the labelling read from the candidates' runs, compared
+// with the multi-source propagation's for the moved samples
+Labelling_check labelling_after_one_step(const Mesh& m, const std::vector<vertex_descriptor>& start)
+{
+  namespace I = SMGD::internal;
+  const std::size_t nv = num_vertices(m);
+  DT dt(m);
+  dt.set_samples(start);
+  const I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
+  I::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, 2);
+  std::vector<I::Index> samples;
+  for(vertex_descriptor v : start) samples.push_back(I::Index(std::size_t(v)));
+  std::vector<std::pair<std::size_t, std::size_t> > pairs;
+  for(const auto& e : dt.edges()) pairs.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
+  const I::Evolution_rule rule;   // the paper's
+  const I::Sample_evolution::Step step = evolution.evaluate(samples, pairs, rule);
+  EXPECT_GT(evolution.apply(samples, step, false), 0u);
+  evolution.prefetch(samples, pairs, rule, []() {});
+  std::vector<double> distance;
+  std::vector<std::size_t> label;
+  Labelling_check c{evolution.label_from_runs(samples, distance, label, DT::no_sample()),
+                    evolution.radius_runs_of_last_labelling(), 0, 0.};
+  if(!c.certified) { EXPECT_TRUE(distance.empty()); return c; }
+  std::vector<vertex_descriptor> moved;
+  for(I::Index i : samples) moved.push_back(vertex_descriptor(Mesh::size_type(i)));
+  DT reference(m);
+  reference.set_samples(moved);
+  EXPECT_EQ(distance.size(), nv);
+  for(vertex_descriptor v : vertices(m)) {
+    const std::size_t i = std::size_t(v);
+    c.largest_error = std::max(c.largest_error, std::abs(distance[i] - CGAL::to_double(reference.distance(v))));
+    c.label_differences += (label[i] != reference.label(v));
+  }
+  return c;
+}
+
+// After a move, the labelling read from the bounded candidate runs (Sample_evolution::
+// label_from_runs()) is the one a multi-source propagation gives: the same nearest distances to
+// 1e-12 of the bounding-box diagonal (the runs and the propagation order their arithmetic
+// differently, so the last bits may differ), hence the same labels except where two samples are
+// that close to equally near.  Evenly spread samples need few radius runs; a tight cluster of
+// samples beside sparse ones has short runs that need them (here one, whose run happens to
+// cover its cell already: the certificate is conservative); too many, and it declines.
+TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
+{
+  const Mesh& m = cached_mesh("elephant");
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  {
+    // nothing to read before any run
+    DT dt(m);
+    const SMGD::internal::Vertex_rings rings = SMGD::internal::build_vertex_rings(
+      m, get(CGAL::vertex_index, m), num_vertices(m), get(CGAL::vertex_point, m), K());
+    SMGD::internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, 1);
+    std::vector<double> d;
+    std::vector<std::size_t> l;
+    EXPECT_FALSE(evolution.label_from_runs({0, 1, 2}, d, l, DT::no_sample()));
+  }
+  std::vector<vertex_descriptor> even;
+  SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 150, std::back_inserter(even), P::random_seed(3));
+  const Labelling_check a = labelling_after_one_step(m, even);
+  ASSERT_TRUE(a.certified) << a.radius_runs << " radius runs";
+  EXPECT_LE(a.largest_error, 1e-12 * diagonal);
+  EXPECT_LE(a.label_differences, num_vertices(m) / 1000);
+
+  // sparse samples and, around one vertex, a cluster of samples: its runs stop early
+  std::vector<vertex_descriptor> clustered;
+  SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 40, std::back_inserter(clustered), P::random_seed(4));
+  std::set<vertex_descriptor> taken(clustered.begin(), clustered.end());
+  const vertex_descriptor centre = *std::next(vertices(m).begin(), 1000);
+  if(taken.insert(centre).second) clustered.push_back(centre);
+  for(auto w : CGAL::vertices_around_target(centre, m))
+    if(taken.insert(w).second) clustered.push_back(w);
+  const Labelling_check b = labelling_after_one_step(m, clustered);
+  EXPECT_GT(b.radius_runs, 0u);
+  if(b.certified) {
+    EXPECT_LE(b.largest_error, 1e-12 * diagonal);
+    EXPECT_LE(b.label_differences, num_vertices(m) / 1000);
+  }
+  std::printf("even: certified %d, %zu radius runs, largest error %.3g, %zu labels differ; clustered: certified %d, "
+              "%zu radius runs, largest error %.3g, %zu labels differ\n", int(a.certified), a.radius_runs,
+              a.largest_error, a.label_differences, int(b.certified), b.radius_runs, b.largest_error,
+              b.label_differences);
 }
 
 // ------------------------------------------------------------------ modes, determinism, threads

@@ -128,9 +128,13 @@ struct GD_has_vertex_to_vertex_map
  *
  * \sa `geodesic_Delaunay_triangulation()`, `geodesic_Voronoi_labelling()`
  */
+namespace internal { struct Geodesic_Delaunay_labelling_access; }
+
 template <class TriangleMesh, class VertexPointMap = Default, class GeomTraits = Default>
 class Geodesic_Delaunay_triangulation_3
 {
+  friend struct internal::Geodesic_Delaunay_labelling_access;
+
   CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_FACE_LIST_GRAPH(TriangleMesh);
   CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_CHECK_HALFEDGE_LIST_GRAPH(TriangleMesh);
 
@@ -689,6 +693,22 @@ public:
 private:
   static double infinity() { return std::numeric_limits<double>::infinity(); }
 
+  // new samples (vertex indices, one per sample) with their exact labelling computed elsewhere
+  // (internal::Geodesic_Delaunay_labelling_access: the evolution reads it from its bounded runs)
+  void assign_labelling(const std::vector<std::size_t>& sample_index, std::vector<double>& distance,
+                        std::vector<std::size_t>& label)
+  {
+    CGAL_precondition(distance.size() == m_vertices.size() && label.size() == m_vertices.size());
+    m_sample_index = sample_index;
+    m_samples.clear();
+    for(std::size_t i : m_sample_index) m_samples.push_back(m_vertices[i]);
+    m_distance.swap(distance);
+    m_label.swap(label);
+    m_dirty = true;
+    m_heaps_valid = false;
+    m_incremental_synced = false;
+  }
+
   // the exact distance field of the samples, read from the engine's windows (voronoi_edges())
   struct Voronoi_field
   {
@@ -909,6 +929,21 @@ private:
   bool m_lengths_valid = false;
   std::size_t m_voronoi_unresolved = 0;
 };
+
+namespace internal {
+
+// lets the evolution hand a labelling it computed to the triangulation
+struct Geodesic_Delaunay_labelling_access
+{
+  template <class Triangulation>
+  static void assign(Triangulation& dt, const std::vector<std::size_t>& sample_index,
+                     std::vector<double>& distance, std::vector<std::size_t>& label)
+  {
+    dt.assign_labelling(sample_index, distance, label);
+  }
+};
+
+} // namespace internal
 
 } // namespace Surface_mesh_geodesic_Delaunay
 } // namespace CGAL

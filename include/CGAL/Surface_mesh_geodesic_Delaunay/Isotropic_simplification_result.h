@@ -71,6 +71,9 @@ struct Isotropic_simplification_result
   bool valid = false;
   /// `true` if the visitor stopped the evolution
   bool cancelled = false;
+  /// the number of iterations whose new labelling was read from the candidates' bounded
+  /// propagations (certified exact, see the user manual) instead of computed by a propagation
+  std::size_t labellings_from_runs = 0;
   /// the number of bounded exact propagations run for the candidates' distances
   std::size_t propagations = 0;
   /// the number of such propagations kept from the previous iteration instead of run again

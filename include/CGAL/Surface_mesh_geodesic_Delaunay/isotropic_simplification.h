@@ -493,6 +493,19 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // run once, at the end)
   // (after the first, only where samples moved: late iterations move a few percent of them)
   std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
+  // the Delaunay neighbour pairs: the labels at the two ends of a mesh edge
+  auto pairs_from_labels = [&]() {
+    pairs.clear();
+    std::vector<std::size_t> label(nv);
+    for(std::size_t i = 0; i < nv; ++i) label[i] = dt.label(vertex_of[i]);
+    for(std::size_t v = 0; v < nv; ++v)
+      for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
+        const std::size_t a = label[v], b = label[rings.ring[k]];
+        if(a < b && b != Triangulation::no_sample()) pairs.emplace_back(a, b);
+      }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  };
   auto relabel = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     if(dt.number_of_samples() == samples.size()) {
@@ -505,17 +518,28 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
       for(internal::Index i : samples) sample_vertices.push_back(vertex_of[i]);
       dt.set_samples(sample_vertices);
     }
-    pairs.clear();
-    std::vector<std::size_t> label(nv);
-    for(std::size_t i = 0; i < nv; ++i) label[i] = dt.label(vertex_of[i]);
-    for(std::size_t v = 0; v < nv; ++v)
-      for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
-        const std::size_t a = label[v], b = label[rings.ring[k]];
-        if(a < b && b != Triangulation::no_sample()) pairs.emplace_back(a, b);
-      }
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    pairs_from_labels();
     result.seconds_labelling += internal::seconds_since(t0);
+  };
+  // After a move, the labelling straight from the candidate runs when they certify it (see
+  // Sample_evolution::label_from_runs(): the same nearest distances as a propagation, exact);
+  // otherwise by propagation.  The runs are those the next evaluation needs anyway, planned
+  // with the old Delaunay pairs, on every thread.
+  std::vector<double> run_distance;
+  std::vector<std::size_t> run_label, run_sample_index;
+  auto relabel_after_moves = [&]() {
+    result.seconds_candidates += evolution.prefetch(samples, pairs, rule, []() {});
+    const auto t0 = std::chrono::steady_clock::now();
+    if(dt.number_of_samples() == samples.size() &&
+       evolution.label_from_runs(samples, run_distance, run_label, Triangulation::no_sample())) {
+      run_sample_index.assign(samples.begin(), samples.end());
+      internal::Geodesic_Delaunay_labelling_access::assign(dt, run_sample_index, run_distance, run_label);
+      ++result.labellings_from_runs;
+      pairs_from_labels();
+      result.seconds_labelling += internal::seconds_since(t0);
+    } else {
+      relabel();
+    }
   };
 
   auto evaluate = [&]() {
@@ -558,9 +582,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     const auto t_iteration = std::chrono::steady_clock::now();
     const std::size_t moved = evolution.apply(samples, step, rule.independent_moves);
     if(moved == 0) break;
-    // the new labelling on one thread, the candidate runs it will most likely ask for on the
-    // others (planned with the old Delaunay pairs; the output does not depend on it)
-    result.seconds_candidates += evolution.prefetch(samples, pairs, rule, relabel);
+    relabel_after_moves();
     step = evaluate();
     ++result.iterations;
     result.moved_samples.push_back(moved);

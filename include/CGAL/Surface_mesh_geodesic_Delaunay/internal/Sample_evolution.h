@@ -255,6 +255,75 @@ public:
     return moved;
   }
 
+  // The labelling of the current samples (each vertex's distance to, and index of, its nearest
+  // sample), read from the bounded runs at hand instead of a multi-source propagation: the
+  // nearest distance of v is the smallest d_j(v) over the runs that reached v.  That is exact
+  // when no sample t whose run missed v is nearer; t's run reports every vertex nearer to t than
+  // its radius r_t, so r_t >= D(v) rules t out.  The runs whose radius is under the largest D
+  // found (and samples without a run) get a radius run to that D first; D only decreases then,
+  // so every r_t bounds every D(v) and the labelling is the exact one (a vertex equally near to
+  // two samples goes to the smaller index).  Returns false, with nothing written, when a vertex
+  // is reached by no run or more than an eighth of the samples would need a radius run: the
+  // caller then relabels by propagation.  Call after the runs for the current positions
+  // (`prefetch()`).
+  bool label_from_runs(const std::vector<Index>& samples, std::vector<double>& distance,
+                       std::vector<std::size_t>& label, std::size_t no_label)
+  {
+    const std::size_t m = samples.size(), nv = m_rings.number_of_vertices();
+    m_last_radius_runs = 0;
+    if(m == 0 || m_cache.size() != m) return false;
+    std::vector<double> d(nv, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> l(nv, no_label);
+    auto merge = [&](std::size_t j, const std::vector<std::pair<Index, double> >& settled) {
+      for(const auto& e : settled)
+        if(e.second < d[e.first] || (e.second == d[e.first] && j < l[e.first])) { d[e.first] = e.second; l[e.first] = j; }
+    };
+    for(std::size_t j = 0; j < m; ++j)
+      if(m_cache[j].source == samples[j]) merge(j, m_cache[j].settled);
+    double largest = 0;
+    for(std::size_t v = 0; v < nv; ++v) {
+      if(!(d[v] < std::numeric_limits<double>::infinity())) return false;
+      largest = std::max(largest, d[v]);
+    }
+    std::vector<std::size_t> short_runs;
+    for(std::size_t j = 0; j < m; ++j)
+      if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= largest)) short_runs.push_back(j);
+    m_last_radius_runs = short_runs.size();
+    if(8 * short_runs.size() > m) return false;
+    if(!short_runs.empty()) {
+      std::vector<std::vector<std::pair<Index, double> > > extra(short_runs.size());
+      std::vector<char> reached(short_runs.size(), 0);
+      const long long count = static_cast<long long>(short_runs.size());
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 1) num_threads(m_threads)
+#endif
+      for(long long q = 0; q < count; ++q) {
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+        Xin_Wang_propagation& engine = *m_engines[std::size_t(omp_get_thread_num())];
+#else
+        Xin_Wang_propagation& engine = *m_engines[0];
+#endif
+        engine.clear();
+        engine.add_vertex_source(samples[short_runs[std::size_t(q)]], 0);
+        engine.set_max_distance(largest);
+        engine.propagate();
+        for(Index v : engine.touched_vertices())
+          if(std::isfinite(engine.distance(v))) extra[std::size_t(q)].emplace_back(v, engine.distance(v));
+        reached[std::size_t(q)] = engine.settled_radius() >= largest;
+      }
+      for(std::size_t q = 0; q < short_runs.size(); ++q) {
+        if(!reached[q]) return false;
+        merge(short_runs[q], extra[q]);
+      }
+    }
+    distance.swap(d);
+    label.swap(l);
+    return true;
+  }
+
+  // the radius runs the last label_from_runs() did (or would have done, if it declined)
+  std::size_t radius_runs_of_last_labelling() const { return m_last_radius_runs; }
+
 private:
   // standard deviation over mean (0 for fewer than two values; +infinity if one is unknown)
   static double relative_deviation(const std::vector<double>& values)
@@ -281,6 +350,7 @@ private:
   {
     Index source = null_index;
     std::vector<std::pair<Index, double> > settled;   // sorted by vertex
+    double radius = 0;   // every vertex nearer than this to the source is in `settled`
   };
 
   void build_neighbours(std::size_t m, const std::vector<std::pair<std::size_t, std::size_t> >& pairs)
@@ -386,6 +456,7 @@ private:
     }
     std::sort(run.settled.begin(), run.settled.end());
     run.settled.erase(std::unique(run.settled.begin(), run.settled.end()), run.settled.end());
+    run.radius = engine.settled_radius();
   }
 
   void run_all(const std::vector<Index>& samples, Step& step)
@@ -437,6 +508,7 @@ private:
   std::vector<Cached_run> m_cache;
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
   std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
+  std::size_t m_last_radius_runs = 0;
 };
 
 } // namespace internal
