@@ -87,6 +87,8 @@ struct GD_has_vertex_to_vertex_map
 
 } // namespace internal
 
+namespace internal { struct Geodesic_Delaunay_labelling_access; }
+
 /*!
  * \ingroup PkgSurfaceMeshGeodesicDelaunayDelaunay
  *
@@ -128,8 +130,6 @@ struct GD_has_vertex_to_vertex_map
  *
  * \sa `geodesic_Delaunay_triangulation()`, `geodesic_Voronoi_labelling()`
  */
-namespace internal { struct Geodesic_Delaunay_labelling_access; }
-
 template <class TriangleMesh, class VertexPointMap = Default, class GeomTraits = Default>
 class Geodesic_Delaunay_triangulation_3
 {

@@ -92,11 +92,13 @@ struct Isotropic_simplification_result
   /// seconds of each iteration: the moves, the new labelling and Delaunay structure, and the
   /// candidates' distances for the next moves
   std::vector<double> seconds_per_iteration;
-  /// seconds spent in the multi-source labelling and Delaunay structure, over all iterations
-  /// (after the first, on one thread while the other threads start the candidates' runs)
+  /// seconds spent in the labelling and the Delaunay structure, over all iterations: the first
+  /// by a multi-source propagation; after a move, read from the candidates' runs (with the radius
+  /// runs that certifies it) or, failing that, by propagation on one thread while the other
+  /// threads start the candidates' runs
   double seconds_labelling = 0;
   /// seconds spent computing the candidates' distances, over all iterations, beyond the time
-  /// they overlap with the labelling
+  /// they overlap with a labelling by propagation
   double seconds_candidates = 0;
   /// seconds spent repairing the final triangulation
   double seconds_repair = 0;

@@ -524,10 +524,16 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // After a move, the labelling straight from the candidate runs when they certify it (see
   // Sample_evolution::label_from_runs(): the same nearest distances as a propagation, exact);
   // otherwise by propagation.  The runs are those the next evaluation needs anyway, planned
-  // with the old Delaunay pairs, on every thread.
+  // with the old Delaunay pairs, on every thread.  Once the runs could not certify a labelling,
+  // the later ones propagate on one thread while the others start the runs.
   std::vector<double> run_distance;
   std::vector<std::size_t> run_label, run_sample_index;
+  bool runs_may_certify = true;
   auto relabel_after_moves = [&]() {
+    if(!runs_may_certify) {
+      result.seconds_candidates += evolution.prefetch(samples, pairs, rule, relabel);
+      return;
+    }
     result.seconds_candidates += evolution.prefetch(samples, pairs, rule, []() {});
     const auto t0 = std::chrono::steady_clock::now();
     if(dt.number_of_samples() == samples.size() &&
@@ -538,6 +544,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
       pairs_from_labels();
       result.seconds_labelling += internal::seconds_since(t0);
     } else {
+      runs_may_certify = false;
       relabel();
     }
   };

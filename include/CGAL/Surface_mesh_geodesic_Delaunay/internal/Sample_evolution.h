@@ -262,16 +262,26 @@ public:
   // its radius r_t, so r_t >= D(v) rules t out.  The runs whose radius is under the largest D
   // found (and samples without a run) get a radius run to that D first; D only decreases then,
   // so every r_t bounds every D(v) and the labelling is the exact one (a vertex equally near to
-  // two samples goes to the smaller index).  Returns false, with nothing written, when a vertex
-  // is reached by no run or more than an eighth of the samples would need a radius run: the
-  // caller then relabels by propagation.  Call after the runs for the current positions
-  // (`prefetch()`).
+  // two samples goes to the smaller index).  A sample alone on its component has no candidate
+  // run; it gets one over its component.  Returns false, with nothing written, when a vertex is
+  // reached by no run or more than an eighth of the samples would need a radius run (or are
+  // alone): the caller then relabels by propagation.  Call after the runs for the current
+  // positions (`prefetch()`).
   bool label_from_runs(const std::vector<Index>& samples, std::vector<double>& distance,
                        std::vector<std::size_t>& label, std::size_t no_label)
   {
     const std::size_t m = samples.size(), nv = m_rings.number_of_vertices();
     m_last_radius_runs = 0;
-    if(m == 0 || m_cache.size() != m) return false;
+    if(m == 0 || m_cache.size() != m || m_targets.size() != m) return false;
+    // a sample without Delaunay neighbours is alone on its component and has no candidate run:
+    // one run over its component (kept for the next steps while it stays)
+    std::vector<std::size_t> alone;
+    for(std::size_t j = 0; j < m; ++j)
+      if(m_cache[j].source != samples[j] && m_targets[j].empty()) alone.push_back(j);
+    if(8 * alone.size() > m) return false;
+    for_each_in_parallel(alone.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
+      run_one(samples, alone[q], engine);
+    });
     std::vector<double> d(nv, std::numeric_limits<double>::infinity());
     std::vector<std::size_t> l(nv, no_label);
     auto merge = [&](std::size_t j, const std::vector<std::pair<Index, double> >& settled) {
@@ -293,24 +303,15 @@ public:
     if(!short_runs.empty()) {
       std::vector<std::vector<std::pair<Index, double> > > extra(short_runs.size());
       std::vector<char> reached(short_runs.size(), 0);
-      const long long count = static_cast<long long>(short_runs.size());
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 1) num_threads(m_threads)
-#endif
-      for(long long q = 0; q < count; ++q) {
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-        Xin_Wang_propagation& engine = *m_engines[std::size_t(omp_get_thread_num())];
-#else
-        Xin_Wang_propagation& engine = *m_engines[0];
-#endif
+      for_each_in_parallel(short_runs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
         engine.clear();
-        engine.add_vertex_source(samples[short_runs[std::size_t(q)]], 0);
+        engine.add_vertex_source(samples[short_runs[q]], 0);
         engine.set_max_distance(largest);
         engine.propagate();
         for(Index v : engine.touched_vertices())
-          if(std::isfinite(engine.distance(v))) extra[std::size_t(q)].emplace_back(v, engine.distance(v));
-        reached[std::size_t(q)] = engine.settled_radius() >= largest;
-      }
+          if(std::isfinite(engine.distance(v))) extra[q].emplace_back(v, engine.distance(v));
+        reached[q] = engine.settled_radius() >= largest;
+      });
       for(std::size_t q = 0; q < short_runs.size(); ++q) {
         if(!reached[q]) return false;
         merge(short_runs[q], extra[q]);
@@ -325,6 +326,23 @@ public:
   std::size_t radius_runs_of_last_labelling() const { return m_last_radius_runs; }
 
 private:
+  // f(k, engine) for k in [0, n), over the threads, one engine each
+  template <class F>
+  void for_each_in_parallel(std::size_t n, F f)
+  {
+    const long long count = static_cast<long long>(n);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+#pragma omp parallel for schedule(dynamic, 1) num_threads(m_threads)
+#endif
+    for(long long k = 0; k < count; ++k) {
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+      f(std::size_t(k), *m_engines[std::size_t(omp_get_thread_num())]);
+#else
+      f(std::size_t(k), *m_engines[0]);
+#endif
+    }
+  }
+
   // standard deviation over mean (0 for fewer than two values; +infinity if one is unknown)
   static double relative_deviation(const std::vector<double>& values)
   {
