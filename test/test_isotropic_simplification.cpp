@@ -261,7 +261,11 @@ Labelling_check labelling_after_one_step(const Mesh& m, const std::vector<vertex
   EXPECT_EQ(distance.size(), nv);
   for(vertex_descriptor v : vertices(m)) {
     const std::size_t i = std::size_t(v);
-    c.largest_error = std::max(c.largest_error, std::abs(distance[i] - CGAL::to_double(reference.distance(v))));
+    const double expected = CGAL::to_double(reference.distance(v));
+    if(std::isinf(expected) || std::isinf(distance[i]))   // a component without samples: both unreached
+      c.largest_error = (distance[i] == expected) ? c.largest_error : std::numeric_limits<double>::infinity();
+    else
+      c.largest_error = std::max(c.largest_error, std::abs(distance[i] - expected));
     c.label_differences += (label[i] != reference.label(v));
   }
   return c;
@@ -273,7 +277,8 @@ Labelling_check labelling_after_one_step(const Mesh& m, const std::vector<vertex
 // differently, so the last bits may differ), hence the same labels except where two samples are
 // that close to equally near.  Evenly spread samples need few radius runs; a tight cluster of
 // samples beside sparse ones has short runs that need them (here one, whose run happens to
-// cover its cell already: the certificate is conservative); too many, and it declines.
+// cover its cell already: the certificate is conservative); too many, and it declines.  A
+// component without samples stays unreached, as after a propagation.
 TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
 {
   const Mesh& m = cached_mesh("elephant");
@@ -310,6 +315,28 @@ TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
   if(b.certified) {
     EXPECT_LE(b.largest_error, 1e-12 * diagonal);
     EXPECT_LE(b.label_differences, num_vertices(m) / 1000);
+  }
+  // three components, samples on two of them: the third stays unlabelled
+  {
+    Mesh three = cached_mesh("blobby_3cc");
+    std::vector<std::size_t> component(num_vertices(three));
+    {
+      auto fcc = three.add_property_map<Mesh::Face_index, std::size_t>("f:cc", 0).first;
+      CGAL::Polygon_mesh_processing::connected_components(three, fcc);
+      for(auto f : faces(three))
+        for(auto v : CGAL::vertices_around_face(halfedge(f, three), three)) component[std::size_t(v)] = fcc[f];
+      three.remove_property_map(fcc);
+    }
+    std::vector<vertex_descriptor> all, on_two;
+    SMGD::farthest_point_vertex_samples(three, std::vector<vertex_descriptor>(), 90, std::back_inserter(all), P::random_seed(6));
+    for(vertex_descriptor v : all) if(component[std::size_t(v)] != 0) on_two.push_back(v);
+    ASSERT_LT(on_two.size(), all.size());
+    const Labelling_check c = labelling_after_one_step(three, on_two);
+    EXPECT_TRUE(c.certified);
+    const CGAL::Bbox_3 b3 = CGAL::Polygon_mesh_processing::bbox(three);
+    EXPECT_LE(c.largest_error, 1e-12 * std::sqrt(CGAL::square(b3.xmax() - b3.xmin()) + CGAL::square(b3.ymax() - b3.ymin()) +
+                                                 CGAL::square(b3.zmax() - b3.zmin())));
+    EXPECT_LE(c.label_differences, num_vertices(three) / 1000);
   }
   std::printf("even: certified %d, %zu radius runs, largest error %.3g, %zu labels differ; clustered: certified %d, "
               "%zu radius runs, largest error %.3g, %zu labels differ\n", int(a.certified), a.radius_runs,

@@ -94,7 +94,7 @@ struct Isotropic_simplification_result
   std::vector<double> seconds_per_iteration;
   /// seconds spent in the labelling and the Delaunay structure, over all iterations: the first
   /// by a multi-source propagation; after a move, read from the candidates' runs (with the radius
-  /// runs that certifies it) or, failing that, by propagation on one thread while the other
+  /// runs that certify it) or, failing that, by propagation on one thread while the other
   /// threads start the candidates' runs
   double seconds_labelling = 0;
   /// seconds spent computing the candidates' distances, over all iterations, beyond the time

@@ -82,7 +82,27 @@ public:
   Sample_evolution(const Intrinsic_mesh& mesh, const Vertex_rings& rings, unsigned threads)
     : m_mesh(mesh), m_rings(rings), m_threads(std::max(1u, threads)),
       m_mark(rings.number_of_vertices(), 0)
-  {}
+  {
+    // the connected components, through the rings (a geodesic never leaves one)
+    const std::size_t nv = rings.number_of_vertices();
+    m_component.assign(nv, std::numeric_limits<std::size_t>::max());
+    std::vector<Index> stack;
+    for(std::size_t root = 0; root < nv; ++root) {
+      if(m_component[root] != std::numeric_limits<std::size_t>::max()) continue;
+      m_component[root] = m_number_of_components;
+      stack.assign(1, Index(root));
+      while(!stack.empty()) {
+        const Index v = stack.back();
+        stack.pop_back();
+        for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k)
+          if(m_component[rings.ring[k]] == std::numeric_limits<std::size_t>::max()) {
+            m_component[rings.ring[k]] = m_number_of_components;
+            stack.push_back(rings.ring[k]);
+          }
+      }
+      ++m_number_of_components;
+    }
+  }
 
   // `samples`: vertex per sample (distinct); `pairs`: the Delaunay neighbour pairs
   Step evaluate(const std::vector<Index>& samples,
@@ -257,90 +277,99 @@ public:
 
   // The labelling of the current samples (each vertex's distance to, and index of, its nearest
   // sample), read from the bounded runs at hand instead of a multi-source propagation: the
-  // nearest distance of v is the smallest d_j(v) over the runs that reached v.  That is exact
+  // nearest distance D(v) is the smallest d_j(v) over the runs that reached v.  That is exact
   // when no sample t whose run missed v is nearer; t's run reports every vertex nearer to t than
-  // its radius r_t, so r_t >= D(v) rules t out.  The runs whose radius is under the largest D
-  // found (and samples without a run) get a radius run to that D first; D only decreases then,
-  // so every r_t bounds every D(v) and the labelling is the exact one (a vertex equally near to
-  // two samples goes to the smaller index).  A sample alone on its component has no candidate
-  // run; it gets one over its component.  Returns false, with nothing written, when a vertex is
-  // reached by no run or more than an eighth of the samples would need a radius run (or are
-  // alone): the caller then relabels by propagation.  Call after the runs for the current
-  // positions (`prefetch()`).
+  // its settled radius r_t, so r_t >= D(v) rules t out.  Per component of the mesh, the runs
+  // whose radius is under the largest D found there get a radius run to that D first (kept as
+  // their runs: they settle all the shorter run did); D only decreases then, so every r_t bounds
+  // every D(v) of its component and the labelling is exact.  Where two samples are exactly as
+  // near, the label is one of them.  A sample alone on its component has no candidate run; it
+  // gets one over its component (about what a propagation would cost there).  Vertices of a
+  // component without samples keep +infinity and `no_label`, as after a propagation.  Returns
+  // false, with nothing written, when a vertex of a component with samples is reached by no
+  // run, or when more than an eighth of the samples would need a radius run: the caller then
+  // relabels by propagation.  Call after the runs for the current positions (`prefetch()`).
   bool label_from_runs(const std::vector<Index>& samples, std::vector<double>& distance,
                        std::vector<std::size_t>& label, std::size_t no_label)
   {
     const std::size_t m = samples.size(), nv = m_rings.number_of_vertices();
+    const double infinity = std::numeric_limits<double>::infinity();
     m_last_radius_runs = 0;
     if(m == 0 || m_cache.size() != m || m_targets.size() != m) return false;
-    // a sample without Delaunay neighbours is alone on its component and has no candidate run:
-    // one run over its component (kept for the next steps while it stays)
+    // a sample without Delaunay neighbours is alone on its component: one run over it, kept for
+    // the next steps while the sample stays
     std::vector<std::size_t> alone;
     for(std::size_t j = 0; j < m; ++j)
       if(m_cache[j].source != samples[j] && m_targets[j].empty()) alone.push_back(j);
-    if(8 * alone.size() > m) return false;
     for_each_in_parallel(alone.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-      run_one(samples, alone[q], engine);
+      run_one(samples, alone[q], engine, infinity);
     });
-    std::vector<double> d(nv, std::numeric_limits<double>::infinity());
+    std::vector<double> d(nv, infinity);
     std::vector<std::size_t> l(nv, no_label);
-    auto merge = [&](std::size_t j, const std::vector<std::pair<Index, double> >& settled) {
-      for(const auto& e : settled)
+    auto merge = [&](std::size_t j) {
+      for(const auto& e : m_cache[j].settled)
         if(e.second < d[e.first] || (e.second == d[e.first] && j < l[e.first])) { d[e.first] = e.second; l[e.first] = j; }
     };
     for(std::size_t j = 0; j < m; ++j)
-      if(m_cache[j].source == samples[j]) merge(j, m_cache[j].settled);
-    double largest = 0;
+      if(m_cache[j].source == samples[j]) merge(j);
+    std::vector<char> sampled(m_number_of_components, 0);
+    for(Index s : samples) sampled[m_component[s]] = 1;
+    std::vector<double> largest(m_number_of_components, 0.);
     for(std::size_t v = 0; v < nv; ++v) {
-      if(!(d[v] < std::numeric_limits<double>::infinity())) return false;
-      largest = std::max(largest, d[v]);
+      const std::size_t c = m_component[v];
+      if(!sampled[c]) continue;
+      if(!(d[v] < infinity)) return false;
+      largest[c] = std::max(largest[c], d[v]);
     }
     std::vector<std::size_t> short_runs;
     for(std::size_t j = 0; j < m; ++j)
-      if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= largest)) short_runs.push_back(j);
+      if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= largest[m_component[samples[j]]]))
+        short_runs.push_back(j);
     m_last_radius_runs = short_runs.size();
     if(8 * short_runs.size() > m) return false;
-    if(!short_runs.empty()) {
-      std::vector<std::vector<std::pair<Index, double> > > extra(short_runs.size());
-      std::vector<char> reached(short_runs.size(), 0);
-      for_each_in_parallel(short_runs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-        engine.clear();
-        engine.add_vertex_source(samples[short_runs[q]], 0);
-        engine.set_max_distance(largest);
-        engine.propagate();
-        for(Index v : engine.touched_vertices())
-          if(std::isfinite(engine.distance(v))) extra[q].emplace_back(v, engine.distance(v));
-        reached[q] = engine.settled_radius() >= largest;
-      });
-      for(std::size_t q = 0; q < short_runs.size(); ++q) {
-        if(!reached[q]) return false;
-        merge(short_runs[q], extra[q]);
-      }
+    for_each_in_parallel(short_runs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
+      const std::size_t j = short_runs[q];
+      run_one(samples, j, engine, largest[m_component[samples[j]]]);
+    });
+    for(std::size_t j : short_runs) {
+      if(!(m_cache[j].radius >= largest[m_component[samples[j]]])) return false;
+      merge(j);
     }
     distance.swap(d);
     label.swap(l);
     return true;
   }
 
-  // the radius runs the last label_from_runs() did (or would have done, if it declined)
+  // the radius runs the last label_from_runs() did, or would have done when it declined for
+  // having too many (0 when it declined before counting them)
   std::size_t radius_runs_of_last_labelling() const { return m_last_radius_runs; }
 
 private:
   // f(k, engine) for k in [0, n), over the threads, one engine each
+  // (an exception in one of them, such as std::bad_alloc, is rethrown here after the others:
+  // none may leave an OpenMP region)
   template <class F>
   void for_each_in_parallel(std::size_t n, F f)
   {
     const long long count = static_cast<long long>(n);
+    std::exception_ptr failure;
+    std::atomic<bool> failed(false);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
 #pragma omp parallel for schedule(dynamic, 1) num_threads(m_threads)
 #endif
     for(long long k = 0; k < count; ++k) {
+      if(failed) continue;
+      try {
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-      f(std::size_t(k), *m_engines[std::size_t(omp_get_thread_num())]);
+        f(std::size_t(k), *m_engines[std::size_t(omp_get_thread_num())]);
 #else
-      f(std::size_t(k), *m_engines[0]);
+        f(std::size_t(k), *m_engines[0]);
 #endif
+      } catch(...) {
+        if(!failed.exchange(true)) failure = std::current_exception();
+      }
     }
+    if(failure) std::rethrow_exception(failure);
   }
 
   // standard deviation over mean (0 for fewer than two values; +infinity if one is unknown)
@@ -458,12 +487,15 @@ private:
     }
   }
 
-  // the run from sample j to its targets, kept in j's cache entry
-  void run_one(const std::vector<Index>& samples, std::size_t j, Xin_Wang_propagation& engine)
+  // the run from sample j to its targets, kept in j's cache entry; with a finite `radius`, the
+  // run to that distance instead (for the labelling, label_from_runs())
+  void run_one(const std::vector<Index>& samples, std::size_t j, Xin_Wang_propagation& engine,
+               double radius = std::numeric_limits<double>::infinity())
   {
     engine.clear();
     engine.add_vertex_source(samples[j], 0);
-    engine.set_target_vertices(m_targets[j]);
+    if(radius < std::numeric_limits<double>::infinity()) engine.set_max_distance(radius);
+    else engine.set_target_vertices(m_targets[j]);
     engine.propagate();
     Cached_run& run = m_cache[j];
     run.source = samples[j];
@@ -527,6 +559,8 @@ private:
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
   std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
   std::size_t m_last_radius_runs = 0;
+  std::vector<std::size_t> m_component;   // per vertex
+  std::size_t m_number_of_components = 0;
 };
 
 } // namespace internal

@@ -401,8 +401,9 @@ public:
   const std::vector<Index>& nearest_sources() const { return m_label; }
   const std::vector<Index>& touched_vertices() const { return m_touched_vertices; }
   // after a run: every vertex nearer than this to the sources was reached and every reported
-  // distance (none is larger) is final; unreported vertices are at least this far.  +infinity
-  // after a run that was not bounded (radius, targets) or that emptied its queue first.
+  // distance (none is larger) is final; unreported vertices are at least this far.  It is the
+  // radius, or less where a target run stopped or dropped windows first; +infinity after a run
+  // with neither bound.
   double settled_radius() const { return m_stop_key; }
   const Statistics& statistics() const { return m_stats; }
   bool windows_kept() const { return m_keep_windows && !m_dirty; }
