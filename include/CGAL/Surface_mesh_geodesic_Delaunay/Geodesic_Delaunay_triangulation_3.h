@@ -85,9 +85,10 @@ struct GD_has_vertex_to_vertex_map
   : std::integral_constant<bool, !CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::vertex_to_vertex_map_t>::value>
 {};
 
-} // namespace internal
+// gives the evolution's labelling to a triangulation (defined after the class)
+struct Geodesic_Delaunay_labelling_access;
 
-namespace internal { struct Geodesic_Delaunay_labelling_access; }
+} // namespace internal
 
 /*!
  * \ingroup PkgSurfaceMeshGeodesicDelaunayDelaunay
