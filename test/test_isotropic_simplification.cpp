@@ -18,7 +18,6 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -240,7 +239,9 @@ Labelling_check labelling_after_one_step(const Mesh& m, const std::vector<vertex
   DT dt(m);
   dt.set_samples(start);
   const I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
-  I::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, 2);
+  I::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, 2,
+                                I::Geodesic_Delaunay_labelling_access::vertex_components(dt),
+                                I::Geodesic_Delaunay_labelling_access::number_of_components(dt));
   std::vector<I::Index> samples;
   for(vertex_descriptor v : start) samples.push_back(I::Index(std::size_t(v)));
   std::vector<std::pair<std::size_t, std::size_t> > pairs;
@@ -282,15 +283,16 @@ Labelling_check labelling_after_one_step(const Mesh& m, const std::vector<vertex
 TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
 {
   const Mesh& m = cached_mesh("elephant");
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = smgd_bench::bounding_box_diagonal(m);
   {
     // nothing to read before any run
     DT dt(m);
     const SMGD::internal::Vertex_rings rings = SMGD::internal::build_vertex_rings(
       m, get(CGAL::vertex_index, m), num_vertices(m), get(CGAL::vertex_point, m), K());
-    SMGD::internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, 1);
+    SMGD::internal::Sample_evolution evolution(
+      dt.geodesic_distances().engine().mesh(), rings, 1,
+      SMGD::internal::Geodesic_Delaunay_labelling_access::vertex_components(dt),
+      SMGD::internal::Geodesic_Delaunay_labelling_access::number_of_components(dt));
     std::vector<double> d;
     std::vector<std::size_t> l;
     EXPECT_FALSE(evolution.label_from_runs({0, 1, 2}, d, l, DT::no_sample()));
@@ -333,9 +335,7 @@ TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
     ASSERT_LT(on_two.size(), all.size());
     const Labelling_check c = labelling_after_one_step(three, on_two);
     EXPECT_TRUE(c.certified);
-    const CGAL::Bbox_3 b3 = CGAL::Polygon_mesh_processing::bbox(three);
-    EXPECT_LE(c.largest_error, 1e-12 * std::sqrt(CGAL::square(b3.xmax() - b3.xmin()) + CGAL::square(b3.ymax() - b3.ymin()) +
-                                                 CGAL::square(b3.zmax() - b3.zmin())));
+    EXPECT_LE(c.largest_error, 1e-12 * smgd_bench::bounding_box_diagonal(three));
     EXPECT_LE(c.label_differences, num_vertices(three) / 1000);
   }
   std::printf("even: certified %d, %zu radius runs, largest error %.3g, %zu labels differ; clustered: certified %d, "

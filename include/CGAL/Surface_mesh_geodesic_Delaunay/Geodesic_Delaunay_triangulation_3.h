@@ -85,7 +85,7 @@ struct GD_has_vertex_to_vertex_map
   : std::integral_constant<bool, !CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::vertex_to_vertex_map_t>::value>
 {};
 
-// gives the evolution's labelling to a triangulation (defined after the class)
+// gives the evolution's labelling to a triangulation, and its components (defined after the class)
 struct Geodesic_Delaunay_labelling_access;
 
 } // namespace internal
@@ -942,6 +942,11 @@ struct Geodesic_Delaunay_labelling_access
   {
     dt.assign_labelling(sample_index, distance, label);
   }
+  // per vertex, its connected component (gd_none: in no face), and their number
+  template <class Triangulation>
+  static const std::vector<std::size_t>& vertex_components(const Triangulation& dt) { return dt.m_mesh.topology.component; }
+  template <class Triangulation>
+  static std::size_t number_of_components(const Triangulation& dt) { return dt.m_mesh.topology.number_of_components; }
 };
 
 } // namespace internal

@@ -486,7 +486,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     rule.length_pull = 1;
     rule.independent_moves = true;
   }
-  internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, threads);
+  internal::Sample_evolution evolution(dt.geodesic_distances().engine().mesh(), rings, threads,
+                                       internal::Geodesic_Delaunay_labelling_access::vertex_components(dt),
+                                       internal::Geodesic_Delaunay_labelling_access::number_of_components(dt));
   std::vector<vertex_descriptor> sample_vertices;
   std::vector<std::pair<std::size_t, std::size_t> > pairs;
   // the labelling, and the Delaunay neighbour pairs straight from it (the dual's validity checks

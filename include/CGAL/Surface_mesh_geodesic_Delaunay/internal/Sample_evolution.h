@@ -11,6 +11,7 @@
 #ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_SAMPLE_EVOLUTION_H
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_SAMPLE_EVOLUTION_H
 
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Delaunay_combinatorics.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Xin_Wang_propagation.h>
 
@@ -79,30 +80,14 @@ public:
     std::size_t runs = 0, reused = 0;
   };
 
-  Sample_evolution(const Intrinsic_mesh& mesh, const Vertex_rings& rings, unsigned threads)
+  // `component`: per vertex, its connected component in [0, number_of_components), or
+  // gd_none for a vertex of no face (the triangulation's, kept alive by the caller)
+  Sample_evolution(const Intrinsic_mesh& mesh, const Vertex_rings& rings, unsigned threads,
+                   const std::vector<std::size_t>& component, std::size_t number_of_components)
     : m_mesh(mesh), m_rings(rings), m_threads(std::max(1u, threads)),
-      m_mark(rings.number_of_vertices(), 0)
-  {
-    // the connected components, through the rings (a geodesic never leaves one)
-    const std::size_t nv = rings.number_of_vertices();
-    m_component.assign(nv, std::numeric_limits<std::size_t>::max());
-    std::vector<Index> stack;
-    for(std::size_t root = 0; root < nv; ++root) {
-      if(m_component[root] != std::numeric_limits<std::size_t>::max()) continue;
-      m_component[root] = m_number_of_components;
-      stack.assign(1, Index(root));
-      while(!stack.empty()) {
-        const Index v = stack.back();
-        stack.pop_back();
-        for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k)
-          if(m_component[rings.ring[k]] == std::numeric_limits<std::size_t>::max()) {
-            m_component[rings.ring[k]] = m_number_of_components;
-            stack.push_back(rings.ring[k]);
-          }
-      }
-      ++m_number_of_components;
-    }
-  }
+      m_mark(rings.number_of_vertices(), 0), m_component(component),
+      m_number_of_components(number_of_components)
+  {}
 
   // `samples`: vertex per sample (distinct); `pairs`: the Delaunay neighbour pairs
   Step evaluate(const std::vector<Index>& samples,
@@ -312,27 +297,32 @@ public:
     };
     for(std::size_t j = 0; j < m; ++j)
       if(m_cache[j].source == samples[j]) merge(j);
+    // the largest nearest distance of each component with samples (a vertex of no face, even a
+    // sample's, is its own: its run reached it at distance 0)
     std::vector<char> sampled(m_number_of_components, 0);
-    for(Index s : samples) sampled[m_component[s]] = 1;
+    for(Index s : samples)
+      if(m_component[s] != gd_none) sampled[m_component[s]] = 1;
     std::vector<double> largest(m_number_of_components, 0.);
     for(std::size_t v = 0; v < nv; ++v) {
       const std::size_t c = m_component[v];
-      if(!sampled[c]) continue;
+      if(c == gd_none || !sampled[c]) continue;
       if(!(d[v] < infinity)) return false;
       largest[c] = std::max(largest[c], d[v]);
     }
+    auto needed_radius = [&](std::size_t j) {
+      const std::size_t c = m_component[samples[j]];
+      return c == gd_none ? 0. : largest[c];
+    };
     std::vector<std::size_t> short_runs;
     for(std::size_t j = 0; j < m; ++j)
-      if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= largest[m_component[samples[j]]]))
-        short_runs.push_back(j);
+      if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= needed_radius(j))) short_runs.push_back(j);
     m_last_radius_runs = short_runs.size();
     if(8 * short_runs.size() > m) return false;
     for_each_in_parallel(short_runs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-      const std::size_t j = short_runs[q];
-      run_one(samples, j, engine, largest[m_component[samples[j]]]);
+      run_one(samples, short_runs[q], engine, needed_radius(short_runs[q]));
     });
     for(std::size_t j : short_runs) {
-      if(!(m_cache[j].radius >= largest[m_component[samples[j]]])) return false;
+      if(!(m_cache[j].radius >= needed_radius(j))) return false;
       merge(j);
     }
     distance.swap(d);
@@ -514,20 +504,12 @@ private:
     const std::size_t m = samples.size();
     prepare_runs(m);
     std::vector<char> ran(m, 0);
-    const long long mm = static_cast<long long>(m);
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 4) num_threads(m_threads)
-#endif
-    for(long long jj = 0; jj < mm; ++jj) {
-      const std::size_t j = std::size_t(jj);
-      if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) continue;
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-      run_one(samples, j, *m_engines[std::size_t(omp_get_thread_num())]);
-#else
-      run_one(samples, j, *m_engines[0]);
-#endif
-      ran[j] = 1;
-    }
+    std::vector<std::size_t> jobs;
+    for(std::size_t j = 0; j < m; ++j)
+      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j])) { jobs.push_back(j); ran[j] = 1; }
+    for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
+      run_one(samples, jobs[q], engine);
+    });
     // the runs done ahead (prefetch()) are runs, not reuses (and count twice if run again)
     const bool prefetched = m_prefetched.size() == m;
     for(std::size_t j = 0; j < m; ++j) {
@@ -559,8 +541,8 @@ private:
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
   std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
   std::size_t m_last_radius_runs = 0;
-  std::vector<std::size_t> m_component;   // per vertex
-  std::size_t m_number_of_components = 0;
+  const std::vector<std::size_t>& m_component;   // per vertex (gd_none: in no face)
+  std::size_t m_number_of_components;
 };
 
 } // namespace internal
