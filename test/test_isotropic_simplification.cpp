@@ -37,6 +37,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -342,6 +343,70 @@ TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
               "%zu radius runs, largest error %.3g, %zu labels differ\n", int(a.certified), a.radius_runs,
               a.largest_error, a.label_differences, int(b.certified), b.radius_runs, b.largest_error,
               b.label_differences);
+}
+
+// A sample's run that misses only some candidates of its neighbours waits (Sample_evolution::
+// run_all()): a missed candidate is at least the run's radius away, which bounds its score from
+// below, and the run is done only when that bound does not rule the candidate out.  The
+// decisions must be the ones every run done afresh gives: over six steps of the default rule
+// (unmoved neighbours, cached runs) on a real mesh, each step's proposals, gains and deviations
+// against a Sample_evolution without cached runs.  Proposals equal; gains and deviations to
+// 1e-9 relative (two runs to different targets may round a distance differently in its last
+// bits; nothing else differs).  Some runs must have waited, and some must have been needed.
+TEST(Deferred_runs, decide_as_runs_done_afresh)
+{
+  namespace I = SMGD::internal;
+  const Mesh& m = cached_mesh("armadillo");
+  const std::size_t nv = num_vertices(m);
+  std::vector<vertex_descriptor> start;
+  SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 300, std::back_inserter(start), P::random_seed(5));
+  DT dt(m);
+  dt.set_samples(start);
+  const I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
+  auto make_evolution = [&]() {
+    return std::unique_ptr<I::Sample_evolution>(new I::Sample_evolution(
+      dt.geodesic_distances().engine().mesh(), rings, 2, I::Geodesic_Delaunay_labelling_access::vertex_components(dt),
+      I::Geodesic_Delaunay_labelling_access::number_of_components(dt)));
+  };
+  std::unique_ptr<I::Sample_evolution> evolution = make_evolution();
+  I::Evolution_rule rule;   // the default mode's
+  rule.length_pull = 1;
+  rule.independent_moves = true;
+  std::vector<I::Index> samples;
+  for(vertex_descriptor v : start) samples.push_back(I::Index(std::size_t(v)));
+  auto delaunay_pairs = [&]() {
+    std::vector<std::pair<std::size_t, std::size_t> > pairs;
+    for(const auto& e : dt.edges()) pairs.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
+    std::sort(pairs.begin(), pairs.end());
+    return pairs;
+  };
+  std::vector<std::pair<std::size_t, std::size_t> > pairs = delaunay_pairs();
+  std::size_t waited = 0, needed = 0, compared = 0;
+  for(int iteration = 0; iteration < 6; ++iteration) {
+    const I::Sample_evolution::Step step = evolution->evaluate(samples, pairs, rule);
+    const I::Sample_evolution::Step fresh = make_evolution()->evaluate(samples, pairs, rule);
+    waited += step.deferred_runs_left;
+    needed += step.deferred_runs_done;
+    EXPECT_EQ(fresh.deferred_runs_left + fresh.deferred_runs_done, 0u);
+    ASSERT_EQ(step.proposal.size(), fresh.proposal.size());
+    for(std::size_t i = 0; i < samples.size(); ++i) {
+      EXPECT_EQ(step.proposal[i], fresh.proposal[i]) << "iteration " << iteration << ", sample " << i;
+      EXPECT_NEAR(step.gain[i], fresh.gain[i], 1e-9 * std::abs(fresh.gain[i]) + 1e-300);
+      EXPECT_NEAR(step.relative_deviation[i], fresh.relative_deviation[i], 1e-9 * fresh.relative_deviation[i] + 1e-300);
+      ++compared;
+    }
+    const std::vector<I::Index> before = samples;
+    if(evolution->apply(samples, step, true) == 0) break;
+    evolution->prefetch(samples, pairs, rule, []() {});
+    std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
+    for(std::size_t i = 0; i < samples.size(); ++i)
+      if(samples[i] != before[i]) moves.emplace_back(i, vertex_descriptor(Mesh::size_type(samples[i])));
+    dt.move_samples(moves);
+    pairs = delaunay_pairs();
+  }
+  EXPECT_GT(waited, 0u);
+  EXPECT_GT(needed, 0u);
+  std::printf("%zu decisions compared; deferred runs: %zu left, %zu done\n", compared, waited, needed);
 }
 
 // ------------------------------------------------------------------ modes, determinism, threads

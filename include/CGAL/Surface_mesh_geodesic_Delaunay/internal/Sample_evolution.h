@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -63,7 +64,8 @@ struct Evolution_rule
  * d(c, s_j), j in N(i).  Those come from one propagation per sample j, from j's vertex, stopped
  * as soon as every candidate of every neighbour of j is final (a target set), so a run covers
  * about the disk of j's Delaunay edges.  A run is reused in the next step when j did not move
- * and every vertex it must serve was settled by it.  Runs and scores are independent per
+ * and every vertex it must serve was settled by it, and waits while the candidates it misses
+ * cannot win (see run_all() and score_candidates()).  Runs and scores are independent per
  * sample: OpenMP over samples, one propagation engine per thread, results written per sample,
  * hence independent of the number of threads.
  */
@@ -78,6 +80,9 @@ public:
     double max_relative_deviation = 0, mean_relative_deviation = 0;
     double mean_edge_length = 0;
     std::size_t runs = 0, reused = 0;
+    // runs that missed only some candidates of a neighbour: done because a decision needed them,
+    // or left (the candidates they miss cannot win)
+    std::size_t deferred_runs_done = 0, deferred_runs_left = 0;
   };
 
   // `component`: per vertex, its connected component in [0, number_of_components), or
@@ -131,36 +136,36 @@ public:
       step.relative_deviation[i] = relative_deviation(values);
     }
 
+    // the candidates' scores; a sample left undecided by a deferred run (see run_all()) is
+    // scored again once the runs its decision needs are done
+    std::vector<std::vector<std::size_t> > wanted(m);
+    std::vector<std::size_t> undecided(m);
+    std::iota(undecided.begin(), undecided.end(), std::size_t(0));
+    while(!undecided.empty()) {
+      const long long nu = static_cast<long long>(undecided.size());
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
 #pragma omp parallel for schedule(dynamic, 16) num_threads(m_threads)
 #endif
-    for(long long ii = 0; ii < mm; ++ii) {
-      const std::size_t i = std::size_t(ii);
-      std::vector<double> values;
-      double best = std::numeric_limits<double>::infinity(), current = best;
-      Index best_c = samples[i];
-      for(std::size_t q = m_cand_begin[i]; q < m_cand_begin[i + 1]; ++q) {
-        const Index c = m_cand[q];
-        values.clear();
-        bool complete = true;
-        for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) {
-          const double d = lookup(m_nbr[k], c);
-          if(!std::isfinite(d)) { complete = false; break; }
-          values.push_back(d);
-        }
-        if(!complete || values.size() < 2) continue;
-        double mean, var;
-        mean_and_variance(values, mean, var);
-        const double score = var + rule.length_pull * (mean - target) * (mean - target);
-        if(c == samples[i]) current = score;
-        // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
-        if(score < best) { best = score; best_c = c; }
+      for(long long uu = 0; uu < nu; ++uu) {
+        const std::size_t i = undecided[std::size_t(uu)];
+        wanted[i].clear();
+        score_candidates(i, samples, target, rule, step, wanted[i]);
       }
-      if(best_c != samples[i] && best < current * (1 - 1e-12)) {
-        step.proposal[i] = best_c;
-        step.gain[i] = current - best;
+      std::vector<std::size_t> jobs, still;
+      for(std::size_t i : undecided) {
+        if(wanted[i].empty()) continue;
+        still.push_back(i);
+        for(std::size_t k : wanted[i])
+          if(m_deferred[k]) { m_deferred[k] = 0; jobs.push_back(k); }
       }
+      std::sort(jobs.begin(), jobs.end());
+      run_jobs(samples, jobs);
+      step.runs += jobs.size();
+      step.deferred_runs_done += jobs.size();
+      undecided.swap(still);
     }
+    for(std::size_t j = 0; j < m; ++j)
+      if(m_deferred[j]) { ++step.deferred_runs_left; ++step.reused; }
 
     double mx = 0, sum = 0;
     std::size_t counted = 0;
@@ -196,7 +201,8 @@ public:
     prepare_runs(m);
     std::vector<std::size_t> jobs;
     for(std::size_t j = 0; j < m; ++j)
-      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j])) jobs.push_back(j);
+      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j]) && !may_defer(samples, j))
+        jobs.push_back(j);
     m_prefetched.assign(m, 0);
     for(std::size_t j : jobs) m_prefetched[j] = 1;
     std::atomic<std::size_t> next(0);
@@ -499,25 +505,117 @@ private:
     run.radius = engine.settled_radius();
   }
 
+  // The runs the scores need: a run whose source moved, or that misses the vertex of one of its
+  // neighbours (the current edge lengths), is done now; one that misses only some candidates of
+  // its neighbours is deferred (m_deferred): a candidate it misses is farther from its sample
+  // than the run's radius, which bounds that candidate's score from below, and the run is done
+  // only if that bound does not rule the candidate out (score_candidates()).
   void run_all(const std::vector<Index>& samples, Step& step)
   {
     const std::size_t m = samples.size();
     prepare_runs(m);
+    m_deferred.assign(m, 0);
     std::vector<char> ran(m, 0);
     std::vector<std::size_t> jobs;
-    for(std::size_t j = 0; j < m; ++j)
-      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j])) { jobs.push_back(j); ran[j] = 1; }
-    for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-      run_one(samples, jobs[q], engine);
-    });
+    for(std::size_t j = 0; j < m; ++j) {
+      if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) continue;
+      if(may_defer(samples, j)) { m_deferred[j] = 1; continue; }
+      jobs.push_back(j);
+      ran[j] = 1;
+    }
+    run_jobs(samples, jobs);
     // the runs done ahead (prefetch()) are runs, not reuses (and count twice if run again)
     const bool prefetched = m_prefetched.size() == m;
     for(std::size_t j = 0; j < m; ++j) {
       const bool ahead = prefetched && m_prefetched[j];
       step.runs += std::size_t(ran[j]) + std::size_t(ahead);
-      if(!ran[j] && !ahead && !m_targets[j].empty()) ++step.reused;
+      if(!ran[j] && !ahead && !m_targets[j].empty() && !m_deferred[j]) ++step.reused;
     }
     m_prefetched.clear();
+  }
+
+  void run_jobs(const std::vector<Index>& samples, const std::vector<std::size_t>& jobs)
+  {
+    for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
+      run_one(samples, jobs[q], engine);
+    });
+  }
+
+  // may the run of sample j wait (see run_all())?  Its source has not moved and it settled the
+  // vertices of all of j's neighbours.
+  bool may_defer(const std::vector<Index>& samples, std::size_t j) const
+  {
+    if(m_cache[j].source != samples[j]) return false;
+    for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1]; ++k)
+      if(!std::isfinite(lookup(j, samples[m_nbr[k]]))) return false;
+    return true;
+  }
+
+  // Scores the candidates of sample i and writes its proposal and gain, or, when a candidate
+  // misses a distance from a deferred run and could still win, lists those runs in `wanted`
+  // (and writes nothing).  A missing distance x_k from neighbour k's run is at least that run's
+  // radius r_k.  The score is convex in the missing values and symmetric in them, so over
+  // x_k >= r = min r_k it is least where they are all equal: the least value on that line
+  // bounds the candidate's score.  A candidate whose bound exceeds the best exact score cannot
+  // win nor tie, so the decision is the one all exact scores would give.
+  void score_candidates(std::size_t i, const std::vector<Index>& samples, double target,
+                        const Evolution_rule& rule, Step& step, std::vector<std::size_t>& wanted) const
+  {
+    const double infinity = std::numeric_limits<double>::infinity();
+    std::vector<double> values;
+    std::vector<std::pair<double, std::size_t> > open;   // (bound, first entry in `missing`)
+    std::vector<std::size_t> missing;
+    double best = infinity, current = best;
+    Index best_c = samples[i];
+    const std::size_t n = m_nbr_begin[i + 1] - m_nbr_begin[i];
+    for(std::size_t q = m_cand_begin[i]; q < m_cand_begin[i + 1]; ++q) {
+      const Index c = m_cand[q];
+      values.clear();
+      bool complete = true;
+      const std::size_t first_missing = missing.size();
+      double radius = infinity;
+      for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) {
+        const std::size_t j = m_nbr[k];
+        const double d = lookup(j, c);
+        if(std::isfinite(d)) { values.push_back(d); continue; }
+        if(!m_deferred[j]) { complete = false; break; }
+        missing.push_back(j);
+        radius = std::min(radius, m_cache[j].radius);
+      }
+      if(!complete || n < 2) { missing.resize(first_missing); continue; }
+      if(missing.size() == first_missing) {
+        double mean, var;
+        mean_and_variance(values, mean, var);
+        const double score = var + rule.length_pull * (mean - target) * (mean - target);
+        if(c == samples[i]) current = score;
+        // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
+        if(score < best) { best = score; best_c = c; }
+        continue;
+      }
+      // the minimiser on that line, (S (1 - pull) + pull n T) / (n - u (1 - pull)) with S the sum
+      // of the n - u known values, clamped to >= r (u = n: no minimiser, r taken)
+      const std::size_t u = missing.size() - first_missing;
+      double sum = 0;
+      for(double v : values) sum += v;
+      const double nn = double(n), pull = rule.length_pull;
+      const double x = std::max(radius, (sum * (1 - pull) + pull * nn * target) / (nn - double(u) * (1 - pull)));
+      values.insert(values.end(), u, x);
+      double mean, var;
+      mean_and_variance(values, mean, var);
+      open.emplace_back(var + pull * (mean - target) * (mean - target), first_missing);
+    }
+    missing.push_back(std::size_t(-1));   // (a sentinel: the end of the last candidate's list)
+    for(std::size_t o = 0; o < open.size(); ++o) {
+      // (a margin of 1e-9: rounding must not rule a candidate out)
+      if(open[o].first > best * (1 + 1e-9) + 1e-300) continue;
+      const std::size_t end = o + 1 < open.size() ? open[o + 1].second : missing.size() - 1;
+      for(std::size_t e = open[o].second; e < end; ++e) wanted.push_back(missing[e]);
+    }
+    if(!wanted.empty()) return;
+    if(best_c != samples[i] && best < current * (1 - 1e-12)) {
+      step.proposal[i] = best_c;
+      step.gain[i] = current - best;
+    }
   }
 
   // exact distance from sample j's vertex to v (+infinity if j's run did not settle v)
@@ -539,7 +637,8 @@ private:
   std::vector<std::vector<Index> > m_targets;
   std::vector<Cached_run> m_cache;
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
-  std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
+  std::vector<char> m_prefetched;
+  std::vector<char> m_deferred;     // per sample: its run misses candidates it may not need (run_all())   // per sample: run by prefetch() since the last evaluate()
   std::size_t m_last_radius_runs = 0;
   const std::vector<std::size_t>& m_component;   // per vertex (gd_none: in no face)
   std::size_t m_number_of_components;
