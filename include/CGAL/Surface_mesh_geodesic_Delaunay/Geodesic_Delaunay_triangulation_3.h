@@ -942,6 +942,10 @@ struct Geodesic_Delaunay_labelling_access
   {
     dt.assign_labelling(sample_index, distance, label);
   }
+  // per vertex (in the triangulation's vertex order), the index of its nearest sample, or
+  // no_sample()
+  template <class Triangulation>
+  static const std::vector<std::size_t>& labels(const Triangulation& dt) { return dt.m_label; }
   // per vertex, its connected component (gd_none: in no face), and their number
   template <class Triangulation>
   static const std::vector<std::size_t>& vertex_components(const Triangulation& dt) { return dt.m_mesh.topology.component; }

@@ -496,14 +496,16 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // (after the first, only where samples moved: late iterations move a few percent of them)
   std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
   // the Delaunay neighbour pairs: the labels at the two ends of a mesh edge
+  // (vertex i of the rings is the triangulation's vertex i)
   auto pairs_from_labels = [&]() {
     pairs.clear();
-    std::vector<std::size_t> label(nv);
-    for(std::size_t i = 0; i < nv; ++i) label[i] = dt.label(vertex_of[i]);
+    const std::vector<std::size_t>& label = internal::Geodesic_Delaunay_labelling_access::labels(dt);
     for(std::size_t v = 0; v < nv; ++v)
       for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
         const std::size_t a = label[v], b = label[rings.ring[k]];
-        if(a < b && b != Triangulation::no_sample()) pairs.emplace_back(a, b);
+        // (the edges around a vertex often join the same two cells: skip the repeats at once)
+        if(a < b && b != Triangulation::no_sample() && (pairs.empty() || pairs.back() != std::make_pair(a, b)))
+          pairs.emplace_back(a, b);
       }
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -277,16 +277,17 @@ public:
   // near, the label is one of them.  A sample alone on its component has no candidate run; it
   // gets one over its component (about what a propagation would cost there).  Vertices of a
   // component without samples keep +infinity and `no_label`, as after a propagation.  Returns
-  // false, with nothing written, when a vertex of a component with samples is reached by no
-  // run, or when more than an eighth of the samples would need a radius run: the caller then
-  // relabels by propagation.  Call after the runs for the current positions (`prefetch()`).
+  // false, with `distance` and `label` left empty, when a vertex of a component with samples is
+  // reached by no run, or when more than an eighth of the samples would need a radius run: the
+  // caller then relabels by propagation.  Call after the runs for the current positions
+  // (`prefetch()`).  (The two vectors are the work space: their memory is reused.)
   bool label_from_runs(const std::vector<Index>& samples, std::vector<double>& distance,
                        std::vector<std::size_t>& label, std::size_t no_label)
   {
     const std::size_t m = samples.size(), nv = m_rings.number_of_vertices();
     const double infinity = std::numeric_limits<double>::infinity();
     m_last_radius_runs = 0;
-    if(m == 0 || m_cache.size() != m || m_targets.size() != m) return false;
+    if(m == 0 || m_cache.size() != m || m_targets.size() != m) { distance.clear(); label.clear(); return false; }
     // a sample without Delaunay neighbours is alone on its component: one run over it, kept for
     // the next steps while the sample stays
     std::vector<std::size_t> alone;
@@ -295,8 +296,11 @@ public:
     for_each_in_parallel(alone.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
       run_one(samples, alone[q], engine, infinity);
     });
-    std::vector<double> d(nv, infinity);
-    std::vector<std::size_t> l(nv, no_label);
+    std::vector<double>& d = distance;
+    std::vector<std::size_t>& l = label;
+    d.assign(nv, infinity);
+    l.assign(nv, no_label);
+    auto decline = [&]() { d.clear(); l.clear(); return false; };
     auto merge = [&](std::size_t j) {
       for(const auto& e : m_cache[j].settled)
         if(e.second < d[e.first] || (e.second == d[e.first] && j < l[e.first])) { d[e.first] = e.second; l[e.first] = j; }
@@ -312,7 +316,7 @@ public:
     for(std::size_t v = 0; v < nv; ++v) {
       const std::size_t c = m_component[v];
       if(c == gd_none || !sampled[c]) continue;
-      if(!(d[v] < infinity)) return false;
+      if(!(d[v] < infinity)) return decline();
       largest[c] = std::max(largest[c], d[v]);
     }
     auto needed_radius = [&](std::size_t j) {
@@ -323,16 +327,14 @@ public:
     for(std::size_t j = 0; j < m; ++j)
       if(m_cache[j].source != samples[j] || !(m_cache[j].radius >= needed_radius(j))) short_runs.push_back(j);
     m_last_radius_runs = short_runs.size();
-    if(8 * short_runs.size() > m) return false;
+    if(8 * short_runs.size() > m) return decline();
     for_each_in_parallel(short_runs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
       run_one(samples, short_runs[q], engine, needed_radius(short_runs[q]));
     });
     for(std::size_t j : short_runs) {
-      if(!(m_cache[j].radius >= needed_radius(j))) return false;
+      if(!(m_cache[j].radius >= needed_radius(j))) return decline();
       merge(j);
     }
-    distance.swap(d);
-    label.swap(l);
     return true;
   }
 
