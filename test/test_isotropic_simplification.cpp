@@ -345,14 +345,56 @@ TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
               b.label_differences);
 }
 
+// The bound behind the runs that wait (Sample_evolution::least_score()): the least score of a
+// candidate with u distances unknown but at least r is at most the score of every completion.
+// Random known values, u, r, target and the pull (0, the paper's; 1, the default; 0.5 and 2),
+// against random completions and against every common value on a grid.
+TEST(Deferred_runs, least_score_bounds_every_completion)
+{
+  typedef CGAL::Surface_mesh_geodesic_Delaunay::internal::Sample_evolution E;
+  CGAL::Random rnd(11);
+  auto score = [](const std::vector<double>& v, double target, double pull) {
+    double mean = 0, var = 0;
+    for(double x : v) mean += x;
+    mean /= double(v.size());
+    for(double x : v) var += (x - mean) * (x - mean);
+    var /= double(v.size());
+    return var + pull * (mean - target) * (mean - target);
+  };
+  std::size_t checked = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    const double pull = std::vector<double>{0., 0.5, 1., 2.}[std::size_t(trial % 4)];
+    std::vector<double> known(std::size_t(rnd.get_int(0, 7)));
+    for(double& x : known) x = rnd.get_double(0.5, 1.5);
+    const std::size_t u = std::size_t(rnd.get_int(1, 4));
+    if(known.size() + u < 2) continue;
+    const double r = rnd.get_double(0.2, 2.0), target = rnd.get_double(0.5, 1.5);
+    const double bound = E::least_score(known, u, r, target, pull);
+    for(int c = 0; c < 200; ++c) {
+      std::vector<double> v = known;
+      for(std::size_t k = 0; k < u; ++k) v.push_back(r + (c % 2 ? rnd.get_double(0, 0.05) : rnd.get_double(0, 2)));
+      EXPECT_LE(bound, score(v, target, pull)) << "trial " << trial;
+      ++checked;
+    }
+    for(int g = 0; g <= 400; ++g) {
+      std::vector<double> v = known;
+      v.insert(v.end(), u, r + 0.005 * g);
+      EXPECT_LE(bound, score(v, target, pull)) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(checked, 50000u);
+}
+
 // A sample's run that misses only some candidates of its neighbours waits (Sample_evolution::
 // run_all()): a missed candidate is at least the run's radius away, which bounds its score from
 // below, and the run is done only when that bound does not rule the candidate out.  The
-// decisions must be the ones every run done afresh gives: over six steps of the default rule
-// (unmoved neighbours, cached runs) on a real mesh, each step's proposals, gains and deviations
-// against a Sample_evolution without cached runs.  Proposals equal; gains and deviations to
-// 1e-9 relative (two runs to different targets may round a distance differently in its last
-// bits; nothing else differs).  Some runs must have waited, and some must have been needed.
+// decisions must be the ones every run done afresh gives: over six steps of each rule (the
+// default one: unmoved neighbours, cached runs; the paper's: no pull, all samples moving) on a
+// real mesh, each step's proposals, gains and deviations against a Sample_evolution without
+// cached runs.  Proposals equal; deviations to 1e-9 relative and gains to 1e-9 of the squared
+// mean edge length, the scale of a score (two runs to different targets may round a distance
+// differently in its last bits; nothing else differs).  With the default rule some runs must
+// have waited and some must have been needed.
 TEST(Deferred_runs, decide_as_runs_done_afresh)
 {
   namespace I = SMGD::internal;
@@ -360,53 +402,61 @@ TEST(Deferred_runs, decide_as_runs_done_afresh)
   const std::size_t nv = num_vertices(m);
   std::vector<vertex_descriptor> start;
   SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 300, std::back_inserter(start), P::random_seed(5));
-  DT dt(m);
-  dt.set_samples(start);
   const I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
-  auto make_evolution = [&]() {
-    return std::unique_ptr<I::Sample_evolution>(new I::Sample_evolution(
-      dt.geodesic_distances().engine().mesh(), rings, 2, I::Geodesic_Delaunay_labelling_access::vertex_components(dt),
-      I::Geodesic_Delaunay_labelling_access::number_of_components(dt)));
-  };
-  std::unique_ptr<I::Sample_evolution> evolution = make_evolution();
-  I::Evolution_rule rule;   // the default mode's
-  rule.length_pull = 1;
-  rule.independent_moves = true;
-  std::vector<I::Index> samples;
-  for(vertex_descriptor v : start) samples.push_back(I::Index(std::size_t(v)));
-  auto delaunay_pairs = [&]() {
-    std::vector<std::pair<std::size_t, std::size_t> > pairs;
-    for(const auto& e : dt.edges()) pairs.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
-    std::sort(pairs.begin(), pairs.end());
-    return pairs;
-  };
-  std::vector<std::pair<std::size_t, std::size_t> > pairs = delaunay_pairs();
-  std::size_t waited = 0, needed = 0, compared = 0;
-  for(int iteration = 0; iteration < 6; ++iteration) {
-    const I::Sample_evolution::Step step = evolution->evaluate(samples, pairs, rule);
-    const I::Sample_evolution::Step fresh = make_evolution()->evaluate(samples, pairs, rule);
-    waited += step.deferred_runs_left;
-    needed += step.deferred_runs_done;
-    EXPECT_EQ(fresh.deferred_runs_left + fresh.deferred_runs_done, 0u);
-    ASSERT_EQ(step.proposal.size(), fresh.proposal.size());
-    for(std::size_t i = 0; i < samples.size(); ++i) {
-      EXPECT_EQ(step.proposal[i], fresh.proposal[i]) << "iteration " << iteration << ", sample " << i;
-      EXPECT_NEAR(step.gain[i], fresh.gain[i], 1e-9 * std::abs(fresh.gain[i]) + 1e-300);
-      EXPECT_NEAR(step.relative_deviation[i], fresh.relative_deviation[i], 1e-9 * fresh.relative_deviation[i] + 1e-300);
-      ++compared;
+  for(bool paper : {false, true}) {
+    DT dt(m);
+    dt.set_samples(start);
+    auto make_evolution = [&]() {
+      return std::unique_ptr<I::Sample_evolution>(new I::Sample_evolution(
+        dt.geodesic_distances().engine().mesh(), rings, 2, I::Geodesic_Delaunay_labelling_access::vertex_components(dt),
+        I::Geodesic_Delaunay_labelling_access::number_of_components(dt)));
+    };
+    std::unique_ptr<I::Sample_evolution> evolution = make_evolution();
+    I::Evolution_rule rule;   // the paper's
+    if(!paper) {              // the default mode's
+      rule.length_pull = 1;
+      rule.independent_moves = true;
     }
-    const std::vector<I::Index> before = samples;
-    if(evolution->apply(samples, step, true) == 0) break;
-    evolution->prefetch(samples, pairs, rule, []() {});
-    std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
-    for(std::size_t i = 0; i < samples.size(); ++i)
-      if(samples[i] != before[i]) moves.emplace_back(i, vertex_descriptor(Mesh::size_type(samples[i])));
-    dt.move_samples(moves);
-    pairs = delaunay_pairs();
+    std::vector<I::Index> samples;
+    for(vertex_descriptor v : start) samples.push_back(I::Index(std::size_t(v)));
+    auto delaunay_pairs = [&]() {
+      std::vector<std::pair<std::size_t, std::size_t> > pairs;
+      for(const auto& e : dt.edges()) pairs.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
+      std::sort(pairs.begin(), pairs.end());
+      return pairs;
+    };
+    std::vector<std::pair<std::size_t, std::size_t> > pairs = delaunay_pairs();
+    std::size_t waited = 0, needed = 0, compared = 0;
+    for(int iteration = 0; iteration < 6; ++iteration) {
+      const I::Sample_evolution::Step step = evolution->evaluate(samples, pairs, rule);
+      const I::Sample_evolution::Step fresh = make_evolution()->evaluate(samples, pairs, rule);
+      waited += step.deferred_runs_left;
+      needed += step.deferred_runs_done;
+      EXPECT_EQ(fresh.deferred_runs_left + fresh.deferred_runs_done, 0u);
+      ASSERT_EQ(step.proposal.size(), fresh.proposal.size());
+      const double score_scale = fresh.mean_edge_length * fresh.mean_edge_length;
+      for(std::size_t i = 0; i < samples.size(); ++i) {
+        EXPECT_EQ(step.proposal[i], fresh.proposal[i]) << (paper ? "paper" : "default") << " iteration " << iteration << ", sample " << i;
+        EXPECT_NEAR(step.gain[i], fresh.gain[i], 1e-9 * score_scale);
+        EXPECT_NEAR(step.relative_deviation[i], fresh.relative_deviation[i], 1e-9 * fresh.relative_deviation[i] + 1e-300);
+        ++compared;
+      }
+      const std::vector<I::Index> before = samples;
+      if(evolution->apply(samples, step, rule.independent_moves) == 0) break;
+      evolution->prefetch(samples, pairs, rule, []() {});
+      std::vector<std::pair<std::size_t, vertex_descriptor> > moves;
+      for(std::size_t i = 0; i < samples.size(); ++i)
+        if(samples[i] != before[i]) moves.emplace_back(i, vertex_descriptor(Mesh::size_type(samples[i])));
+      dt.move_samples(moves);
+      pairs = delaunay_pairs();
+    }
+    if(!paper) {
+      EXPECT_GT(waited, 0u);
+      EXPECT_GT(needed, 0u);
+    }
+    std::printf("%s rule: %zu decisions compared; deferred runs: %zu left, %zu done\n", paper ? "paper" : "default",
+                compared, waited, needed);
   }
-  EXPECT_GT(waited, 0u);
-  EXPECT_GT(needed, 0u);
-  std::printf("%zu decisions compared; deferred runs: %zu left, %zu done\n", compared, waited, needed);
 }
 
 // ------------------------------------------------------------------ modes, determinism, threads

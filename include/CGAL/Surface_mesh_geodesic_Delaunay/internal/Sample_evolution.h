@@ -15,6 +15,8 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Xin_Wang_propagation.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -99,6 +101,8 @@ public:
                 const std::vector<std::pair<std::size_t, std::size_t> >& pairs,
                 const Evolution_rule& rule)
   {
+    // (score_candidates()' bound needs a convex score)
+    CGAL_precondition(rule.length_pull >= 0);
     const std::size_t m = samples.size();
     Step step;
     step.relative_deviation.assign(m, 0.);
@@ -125,16 +129,11 @@ public:
     const double target = step.mean_edge_length;
 
     // every sample's relative deviation at its current position
-    const long long mm = static_cast<long long>(m);
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 64) num_threads(m_threads)
-#endif
-    for(long long ii = 0; ii < mm; ++ii) {
-      const std::size_t i = std::size_t(ii);
+    for_each_in_parallel(m, [&](std::size_t i, Xin_Wang_propagation&) {
       std::vector<double> values;
       for(std::size_t k = m_nbr_begin[i]; k < m_nbr_begin[i + 1]; ++k) values.push_back(lookup(m_nbr[k], samples[i]));
       step.relative_deviation[i] = relative_deviation(values);
-    }
+    }, 64);
 
     // the candidates' scores; a sample left undecided by a deferred run (see run_all()) is
     // scored again once the runs its decision needs are done
@@ -142,15 +141,11 @@ public:
     std::vector<std::size_t> undecided(m);
     std::iota(undecided.begin(), undecided.end(), std::size_t(0));
     while(!undecided.empty()) {
-      const long long nu = static_cast<long long>(undecided.size());
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 16) num_threads(m_threads)
-#endif
-      for(long long uu = 0; uu < nu; ++uu) {
-        const std::size_t i = undecided[std::size_t(uu)];
+      for_each_in_parallel(undecided.size(), [&](std::size_t u, Xin_Wang_propagation&) {
+        const std::size_t i = undecided[u];
         wanted[i].clear();
         score_candidates(i, samples, target, rule, step, wanted[i]);
-      }
+      }, 16);
       std::vector<std::size_t> jobs, still;
       for(std::size_t i : undecided) {
         if(wanted[i].empty()) continue;
@@ -164,8 +159,14 @@ public:
       step.deferred_runs_done += jobs.size();
       undecided.swap(still);
     }
+    // a run that waits is reused, unless prefetch() ran it in this step (a run, counted as such)
+    const bool prefetched = m_prefetched.size() == m;
     for(std::size_t j = 0; j < m; ++j)
-      if(m_deferred[j]) { ++step.deferred_runs_left; ++step.reused; }
+      if(m_deferred[j]) {
+        ++step.deferred_runs_left;
+        if(!(prefetched && m_prefetched[j])) ++step.reused;
+      }
+    m_prefetched.clear();
 
     double mx = 0, sum = 0;
     std::size_t counted = 0;
@@ -183,7 +184,8 @@ public:
   // The runs the next `evaluate()` will most likely need, done while `concurrent()` (the new
   // labelling, which gives the new Delaunay pairs) runs on the first thread: they are planned
   // with the old pairs `old_pairs` and the new positions, so they miss only where a sample's
-  // neighbours change; `evaluate()` then runs what is still missing.  A run's distances hardly
+  // neighbours change; `evaluate()` then runs what is still missing (a kept run that may wait,
+  // see run_all(), is not run here either).  A run's distances hardly
   // depend on its targets (exact either way; where the run stops changes which windows prune
   // which, hence at most the rounding of a tie), so the scores and the output stay the same
   // (bunny00 -> 2,000: byte-identical with and without prefetching); the job list does not
@@ -347,13 +349,13 @@ private:
   // (an exception in one of them, such as std::bad_alloc, is rethrown here after the others:
   // none may leave an OpenMP region)
   template <class F>
-  void for_each_in_parallel(std::size_t n, F f)
+  void for_each_in_parallel(std::size_t n, F f, int chunk = 1)
   {
     const long long count = static_cast<long long>(n);
     std::exception_ptr failure;
     std::atomic<bool> failed(false);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 1) num_threads(m_threads)
+#pragma omp parallel for schedule(dynamic, chunk) num_threads(m_threads)
 #endif
     for(long long k = 0; k < count; ++k) {
       if(failed) continue;
@@ -509,8 +511,8 @@ private:
 
   // The runs the scores need: a run whose source moved, or that misses the vertex of one of its
   // neighbours (the current edge lengths), is done now; one that misses only some candidates of
-  // its neighbours is deferred (m_deferred): a candidate it misses is farther from its sample
-  // than the run's radius, which bounds that candidate's score from below, and the run is done
+  // its neighbours is deferred (m_deferred): a candidate it misses is at least the run's radius
+  // away from its sample, which bounds that candidate's score from below, and the run is done
   // only if that bound does not rule the candidate out (score_candidates()).
   void run_all(const std::vector<Index>& samples, Step& step)
   {
@@ -533,7 +535,6 @@ private:
       step.runs += std::size_t(ran[j]) + std::size_t(ahead);
       if(!ran[j] && !ahead && !m_targets[j].empty() && !m_deferred[j]) ++step.reused;
     }
-    m_prefetched.clear();
   }
 
   void run_jobs(const std::vector<Index>& samples, const std::vector<std::size_t>& jobs)
@@ -553,13 +554,32 @@ private:
     return true;
   }
 
+public:
+  // The least score (variance plus pull (mean - target)^2, pull >= 0) of the values `known`
+  // and u more values, each at least r, less an absolute margin of 1e-12 mean^2 for rounding:
+  // a lower bound of the score of every such completion.  The score is convex and symmetric in
+  // the u values, so it is least where they are equal: at (S (1 - pull) + pull n T) /
+  // (n - u (1 - pull)), S the sum of the known values and n their number plus u, clamped to
+  // >= r; with u = n and pull = 0 every common value scores 0, and r is taken.
+  static double least_score(std::vector<double> known, std::size_t u, double r, double target, double pull)
+  {
+    double sum = 0;
+    for(double v : known) sum += v;
+    const double n = double(known.size() + u), den = n - double(u) * (1 - pull);
+    const double x = den > 0 ? std::max(r, (sum * (1 - pull) + pull * n * target) / den) : r;
+    known.insert(known.end(), u, x);
+    double mean, var;
+    mean_and_variance(known, mean, var);
+    return var + pull * (mean - target) * (mean - target) - 1e-12 * mean * mean;
+  }
+
+private:
   // Scores the candidates of sample i and writes its proposal and gain, or, when a candidate
   // misses a distance from a deferred run and could still win, lists those runs in `wanted`
   // (and writes nothing).  A missing distance x_k from neighbour k's run is at least that run's
-  // radius r_k.  The score is convex in the missing values and symmetric in them, so over
-  // x_k >= r = min r_k it is least where they are all equal: the least value on that line
-  // bounds the candidate's score.  A candidate whose bound exceeds the best exact score cannot
-  // win nor tie, so the decision is the one all exact scores would give.
+  // radius r_k, hence at least r = min r_k, and least_score() bounds the candidate's score.  A
+  // candidate whose bound exceeds the best exact score cannot win nor tie, so the decision is
+  // the one all exact scores would give.
   void score_candidates(std::size_t i, const std::vector<Index>& samples, double target,
                         const Evolution_rule& rule, Step& step, std::vector<std::size_t>& wanted) const
   {
@@ -594,22 +614,14 @@ private:
         if(score < best) { best = score; best_c = c; }
         continue;
       }
-      // the minimiser on that line, (S (1 - pull) + pull n T) / (n - u (1 - pull)) with S the sum
-      // of the n - u known values, clamped to >= r (u = n: no minimiser, r taken)
-      const std::size_t u = missing.size() - first_missing;
-      double sum = 0;
-      for(double v : values) sum += v;
-      const double nn = double(n), pull = rule.length_pull;
-      const double x = std::max(radius, (sum * (1 - pull) + pull * nn * target) / (nn - double(u) * (1 - pull)));
-      values.insert(values.end(), u, x);
-      double mean, var;
-      mean_and_variance(values, mean, var);
-      open.emplace_back(var + pull * (mean - target) * (mean - target), first_missing);
+      open.emplace_back(least_score(values, missing.size() - first_missing, radius, target, rule.length_pull),
+                        first_missing);
     }
     missing.push_back(std::size_t(-1));   // (a sentinel: the end of the last candidate's list)
     for(std::size_t o = 0; o < open.size(); ++o) {
-      // (a margin of 1e-9: rounding must not rule a candidate out)
-      if(open[o].first > best * (1 + 1e-9) + 1e-300) continue;
+      // (least_score() is already lowered by an absolute margin; this is the relative one:
+      // rounding must not rule a candidate out)
+      if(open[o].first > best * (1 + 1e-9)) continue;
       const std::size_t end = o + 1 < open.size() ? open[o + 1].second : missing.size() - 1;
       for(std::size_t e = open[o].second; e < end; ++e) wanted.push_back(missing[e]);
     }
@@ -639,8 +651,8 @@ private:
   std::vector<std::vector<Index> > m_targets;
   std::vector<Cached_run> m_cache;
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
-  std::vector<char> m_prefetched;
-  std::vector<char> m_deferred;     // per sample: its run misses candidates it may not need (run_all())   // per sample: run by prefetch() since the last evaluate()
+  std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
+  std::vector<char> m_deferred;     // per sample: its run misses candidates it may not need (run_all())
   std::size_t m_last_radius_runs = 0;
   const std::vector<std::size_t>& m_component;   // per vertex (gd_none: in no face)
   std::size_t m_number_of_components;
