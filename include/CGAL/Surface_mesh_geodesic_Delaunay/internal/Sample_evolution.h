@@ -382,6 +382,14 @@ private:
     return mean > 0 ? std::sqrt(var) / mean : 0.;
   }
 
+  // a candidate's score: the variance of its distances plus pull (mean - target)^2
+  static double score_of(const std::vector<double>& values, double target, double pull)
+  {
+    double mean, var;
+    mean_and_variance(values, mean, var);
+    return var + pull * (mean - target) * (mean - target);
+  }
+
   // the mean and the population variance (two passes)
   static void mean_and_variance(const std::vector<double>& values, double& mean, double& var)
   {
@@ -568,9 +576,8 @@ public:
     const double n = double(known.size() + u), den = n - double(u) * (1 - pull);
     const double x = den > 0 ? std::max(r, (sum * (1 - pull) + pull * n * target) / den) : r;
     known.insert(known.end(), u, x);
-    double mean, var;
-    mean_and_variance(known, mean, var);
-    return var + pull * (mean - target) * (mean - target) - 1e-12 * mean * mean;
+    const double mean = std::accumulate(known.begin(), known.end(), 0.) / n;
+    return score_of(known, target, pull) - 1e-12 * mean * mean;
   }
 
 private:
@@ -606,9 +613,7 @@ private:
       }
       if(!complete || n < 2) { missing.resize(first_missing); continue; }
       if(missing.size() == first_missing) {
-        double mean, var;
-        mean_and_variance(values, mean, var);
-        const double score = var + rule.length_pull * (mean - target) * (mean - target);
+        const double score = score_of(values, target, rule.length_pull);
         if(c == samples[i]) current = score;
         // strict improvement: ties keep the earlier candidate (the sample's own vertex first)
         if(score < best) { best = score; best_c = c; }
@@ -617,12 +622,11 @@ private:
       open.emplace_back(least_score(values, missing.size() - first_missing, radius, target, rule.length_pull),
                         first_missing);
     }
-    missing.push_back(std::size_t(-1));   // (a sentinel: the end of the last candidate's list)
     for(std::size_t o = 0; o < open.size(); ++o) {
       // (least_score() is already lowered by an absolute margin; this is the relative one:
       // rounding must not rule a candidate out)
       if(open[o].first > best * (1 + 1e-9)) continue;
-      const std::size_t end = o + 1 < open.size() ? open[o + 1].second : missing.size() - 1;
+      const std::size_t end = o + 1 < open.size() ? open[o + 1].second : missing.size();
       for(std::size_t e = open[o].second; e < end; ++e) wanted.push_back(missing[e]);
     }
     if(!wanted.empty()) return;
