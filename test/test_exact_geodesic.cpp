@@ -874,6 +874,85 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
   }
 }
 
+// A target run pruned by a lower bound of the distance to the targets and an upper bound of
+// theirs (Xin_Wang_propagation::set_target_pruning()) gives the targets the distances of the
+// same run unpruned, in every propagation scheme, and explores less.  Real meshes; per trial a
+// random source and a cluster of targets (a vertex and its ring) several edges away; the lower
+// bound is the straight-line distance, the upper bound the unpruned run's largest target
+// distance (as tight as a bound can be) or 1.2 times it.  Distances equal to 1e-12 relative
+// (the pruned run keeps a subset of the windows, which can round a distance otherwise).
+TEST(Exact_geodesics, pruned_target_runs_keep_the_target_distances)
+{
+  namespace I = SMGD::internal;
+  typedef I::Xin_Wang_propagation P;
+  std::size_t trials = 0, windows_full = 0, windows_pruned = 0;
+  for(const char* name : {"armadillo", "mech-holes-shark", "handle"}) {
+    const Mesh& m = cached_mesh(name);
+    I::Intrinsic_mesh im;
+    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
+                            [&](Mesh::Halfedge_index h) {
+                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+                            }, im);
+    const std::vector<vertex_descriptor> sources = random_vertices(m, 12, 91);
+    const std::vector<vertex_descriptor> centres = random_vertices(m, 60, 93);
+    for(P::Algorithm a : {P::ICH, P::EDGE_BATCHED, P::BUCKETED}) {
+      P full(im), pruned(im);
+      full.set_algorithm(a);
+      pruned.set_algorithm(a);
+      for(std::size_t k = 0; k < sources.size(); ++k) {
+        const I::Index s = I::Index(std::size_t(sources[k]));
+        // a centre 3 to 12 mean edges away
+        std::vector<I::Index> targets;
+        full.clear();
+        full.add_vertex_source(s, 0);
+        full.propagate();
+        for(vertex_descriptor c : centres) {
+          const double d = full.distance(I::Index(std::size_t(c)));
+          if(d > 3 * im.mean_edge_length() && d < 12 * im.mean_edge_length()) {
+            targets.push_back(I::Index(std::size_t(c)));
+            for(vertex_descriptor w : CGAL::vertices_around_target(c, m)) targets.push_back(I::Index(std::size_t(w)));
+            break;
+          }
+        }
+        if(targets.empty()) continue;
+        std::sort(targets.begin(), targets.end());
+        targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+        full.clear();
+        full.add_vertex_source(s, 0);
+        full.set_target_vertices(targets);
+        full.propagate();
+        double largest = 0;
+        for(I::Index t : targets) largest = std::max(largest, full.distance(t));
+        ASSERT_TRUE(std::isfinite(largest));
+        const std::function<double(I::Index)> to_targets = [&](I::Index v) {
+          double least = std::numeric_limits<double>::infinity();
+          for(I::Index t : targets)
+            least = std::min(least, CGAL::squared_distance(m.point(vertex_descriptor(v)), m.point(vertex_descriptor(t))));
+          return std::sqrt(least);
+        };
+        for(double slack : {1., 1.2}) {
+          pruned.clear();
+          pruned.add_vertex_source(s, 0);
+          pruned.set_target_vertices(targets);
+          pruned.set_target_pruning(&to_targets, largest * slack * (1 + 1e-12));
+          pruned.propagate();
+          for(I::Index t : targets)
+            ASSERT_NEAR(pruned.distance(t), full.distance(t), 1e-12 * full.distance(t))
+              << name << " scheme " << int(a) << " source " << s << " target " << t << " slack " << slack;
+          EXPECT_LE(pruned.statistics().windows_created, full.statistics().windows_created);
+          windows_full += full.statistics().windows_created;
+          windows_pruned += pruned.statistics().windows_created;
+          ++trials;
+        }
+      }
+    }
+  }
+  EXPECT_GT(trials, 50u);
+  // the point of it: a pruned run explores much less (measured: about a third of the windows)
+  EXPECT_LT(double(windows_pruned), 0.8 * double(windows_full));
+  std::printf("%zu pruned target runs: %zu windows against %zu unpruned\n", trials, windows_pruned, windows_full);
+}
+
 // Two faces glued along all three edges (a pillow).  With a needle the two
 // sharp corners form a cone of total angle ~4 w; a window passing it winds
 // ~pi / (4 w) times, so a zero-height pillow (w = 0, found by the fuzzer) ran

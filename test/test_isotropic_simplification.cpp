@@ -426,12 +426,13 @@ TEST(Deferred_runs, decide_as_runs_done_afresh)
       return pairs;
     };
     std::vector<std::pair<std::size_t, std::size_t> > pairs = delaunay_pairs();
-    std::size_t waited = 0, needed = 0, compared = 0;
+    std::size_t waited = 0, needed = 0, compared = 0, extended = 0;
     for(int iteration = 0; iteration < 6; ++iteration) {
       const I::Sample_evolution::Step step = evolution->evaluate(samples, pairs, rule);
       const I::Sample_evolution::Step fresh = make_evolution()->evaluate(samples, pairs, rule);
       waited += step.deferred_runs_left;
       needed += step.deferred_runs_done;
+      extended += step.extended_runs;
       EXPECT_EQ(fresh.deferred_runs_left + fresh.deferred_runs_done, 0u);
       ASSERT_EQ(step.proposal.size(), fresh.proposal.size());
       const double score_scale = fresh.mean_edge_length * fresh.mean_edge_length;
@@ -453,9 +454,10 @@ TEST(Deferred_runs, decide_as_runs_done_afresh)
     if(!paper) {
       EXPECT_GT(waited, 0u);
       EXPECT_GT(needed, 0u);
+      EXPECT_GT(extended, 0u);   // (runs of unmoved samples to what they miss: extend_run())
     }
-    std::printf("%s rule: %zu decisions compared; deferred runs: %zu left, %zu done\n", paper ? "paper" : "default",
-                compared, waited, needed);
+    std::printf("%s rule: %zu decisions compared; deferred runs: %zu left, %zu done; %zu extended runs\n",
+                paper ? "paper" : "default", compared, waited, needed, extended);
   }
 }
 

@@ -112,6 +112,14 @@ Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vi
     const double l = std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
     entries[fill[i]++] = Entry{Index(get(vim, source(h, tm))), char(border), l};
   }
+  r.point.resize(3 * nv);
+  for(auto v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    const std::size_t i = std::size_t(get(vim, v));
+    r.point[3 * i] = CGAL::to_double(p.x());
+    r.point[3 * i + 1] = CGAL::to_double(p.y());
+    r.point[3 * i + 2] = CGAL::to_double(p.z());
+  }
   r.ring.resize(entries.size());
   r.border_edge.resize(entries.size());
   r.length.resize(entries.size());
@@ -416,6 +424,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   try {
     for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
     rings = internal::build_vertex_rings(tm_in, vim, nv, vpm, gt);
+    // other edge lengths for the geodesics than the points': straight lines bound nothing
+    if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::edge_length_map_t>::value)
+      rings.point.clear();
 
     // ---- initial samples
     const auto t_sampling = std::chrono::steady_clock::now();
@@ -502,7 +513,8 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     const std::vector<std::size_t>& label = internal::Geodesic_Delaunay_labelling_access::labels(dt);
     for(std::size_t v = 0; v < nv; ++v)
       for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
-        const std::size_t a = label[v], b = label[rings.ring[k]];
+        if(rings.ring[k] < v) continue;   // (every edge is in the rings of both its ends)
+        const std::size_t a = (std::min)(label[v], label[rings.ring[k]]), b = (std::max)(label[v], label[rings.ring[k]]);
         // (the edges around a vertex often join the same two cells: skip the repeats at once)
         if(a < b && b != Triangulation::no_sample() && (pairs.empty() || pairs.back() != std::make_pair(a, b)))
           pairs.emplace_back(a, b);

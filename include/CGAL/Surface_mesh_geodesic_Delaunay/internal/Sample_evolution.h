@@ -22,6 +22,7 @@
 #include <chrono>
 #include <exception>
 #include <cmath>
+#include <functional>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -46,6 +47,9 @@ struct Vertex_rings
   std::vector<char> border_edge;    // per ring entry
   std::vector<double> length;       // per ring entry: the edge's length
   std::vector<char> border_vertex;  // per vertex
+  // per vertex x, y, z: straight-line distances bound the geodesic ones from below (empty when
+  // the geodesics use other edge lengths than the points')
+  std::vector<double> point;
 
   std::size_t number_of_vertices() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
@@ -85,6 +89,8 @@ public:
     // runs that missed only some candidates of a neighbour: done because a decision needed them,
     // or left (the candidates they miss cannot win)
     std::size_t deferred_runs_done = 0, deferred_runs_left = 0;
+    // runs of an unmoved sample to the targets its kept run misses, bounded (extend_run())
+    std::size_t extended_runs = 0;
   };
 
   // `component`: per vertex, its connected component in [0, number_of_components), or
@@ -167,6 +173,8 @@ public:
         if(!(prefetched && m_prefetched[j])) ++step.reused;
       }
     m_prefetched.clear();
+    for(std::size_t j = 0; j < m; ++j) step.extended_runs += std::size_t(m_extended[j]);
+    m_extended.clear();
 
     double mx = 0, sum = 0;
     std::size_t counted = 0;
@@ -211,7 +219,7 @@ public:
     std::exception_ptr failure;
     std::chrono::steady_clock::time_point concurrent_end = std::chrono::steady_clock::now();
     auto work = [&](Xin_Wang_propagation& engine) {
-      for(std::size_t k = next++; k < jobs.size(); k = next++) run_one(samples, jobs[k], engine);
+      for(std::size_t k = next++; k < jobs.size(); k = next++) run_or_extend(samples, jobs[k], engine);
     };
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
 #pragma omp parallel num_threads(m_threads)
@@ -487,6 +495,7 @@ private:
   void prepare_runs(std::size_t m)
   {
     if(m_cache.size() != m) m_cache.assign(m, Cached_run());
+    if(m_extended.size() != m) m_extended.assign(m, 0);
     while(m_engines.size() < m_threads) {
       m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
       // small runs stop at the first bucket past their targets: finer buckets overshoot less
@@ -548,8 +557,100 @@ private:
   void run_jobs(const std::vector<Index>& samples, const std::vector<std::size_t>& jobs)
   {
     for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-      run_one(samples, jobs[q], engine);
+      run_or_extend(samples, jobs[q], engine);
     });
+  }
+
+  // the run sample j needs: extend_run() when its kept run has the same source, else run_one()
+  void run_or_extend(const std::vector<Index>& samples, std::size_t j, Xin_Wang_propagation& engine)
+  {
+    m_extended[j] = 0;
+    if(m_cache[j].source == samples[j] && extend_run(j, engine)) { m_extended[j] = 1; return; }
+    run_one(samples, j, engine);
+  }
+
+  // Sample j's kept run has the right source but misses some of its targets (a neighbour moved,
+  // or is new): a run to those alone, bounded (Xin_Wang_propagation::set_target_pruning()) by
+  // the straight-line distance to them and by an upper bound of their distances (through a
+  // ring neighbour the kept run settled, upper_distance()).  It explores about the thin region
+  // between j and them instead of the disk around j.  Their exact distances join the kept run,
+  // whose radius and other vertices stay as they were.  False (nothing changed) when there are
+  // no points, or a missed target has no such bound.
+  bool extend_run(std::size_t j, Xin_Wang_propagation& engine)
+  {
+    if(m_rings.point.size() != 3 * m_rings.number_of_vertices()) return false;
+    Cached_run& run = m_cache[j];
+    std::vector<Index> missing;
+    double bound = 0;
+    // (meeting[k]: an upper bound of the distance from j to its k-th neighbour, once needed)
+    std::vector<double> meeting(m_nbr_begin[j + 1] - m_nbr_begin[j], -1.);
+    for(Index t : m_targets[j]) {
+      if(std::isfinite(lookup(j, t))) continue;
+      missing.push_back(t);
+      double u = upper_distance(j, t);
+      // a target j's run did not come near: through a neighbour's vertex whose run settled it
+      for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1] && !std::isfinite(u); ++k) {
+        const std::size_t i = m_nbr[k];
+        const double to_t = lookup(i, t);
+        if(!std::isfinite(to_t)) continue;
+        double& meet = meeting[k - m_nbr_begin[j]];
+        if(meet < 0) meet = meeting_distance(j, i);
+        u = std::min(u, meet + to_t);
+      }
+      bound = std::max(bound, u);
+    }
+    if(missing.empty()) return true;
+    if(!std::isfinite(bound)) return false;
+    const double* p = m_rings.point.data();
+    const std::function<double(Index)> to_missing = [&](Index v) {
+      double least = std::numeric_limits<double>::infinity();
+      for(Index t : missing) {
+        const double dx = p[3 * v] - p[3 * t], dy = p[3 * v + 1] - p[3 * t + 1], dz = p[3 * v + 2] - p[3 * t + 2];
+        least = std::min(least, dx * dx + dy * dy + dz * dz);
+      }
+      return std::sqrt(least);
+    };
+    engine.clear();
+    engine.add_vertex_source(run.source, 0);
+    engine.set_target_vertices(missing);
+    // (the bound with room for rounding: pruning less is always exact)
+    engine.set_target_pruning(&to_missing, bound * (1 + 1e-9) + 1e-12 * m_mesh.mean_edge_length());
+    engine.propagate();
+    std::vector<std::pair<Index, double> > found;
+    for(Index t : missing) {
+      const double d = engine.distance(t);
+      if(!std::isfinite(d)) return false;   // (not with a true bound)
+      found.emplace_back(t, d);
+    }
+    const std::size_t old_size = run.settled.size();
+    run.settled.insert(run.settled.end(), found.begin(), found.end());
+    std::inplace_merge(run.settled.begin(), run.settled.begin() + std::ptrdiff_t(old_size), run.settled.end());
+    return true;
+  }
+
+  // an upper bound of the distance between the vertices of samples j and i: the shortest
+  // d_j(w) + d_i(w) over the vertices w both runs settled (+infinity if none)
+  double meeting_distance(std::size_t j, std::size_t i) const
+  {
+    const auto& a = m_cache[j].settled;
+    const auto& b = m_cache[i].settled;
+    double u = std::numeric_limits<double>::infinity();
+    for(auto p = a.begin(), q = b.begin(); p != a.end() && q != b.end(); ) {   // both sorted
+      if(p->first < q->first) ++p;
+      else if(q->first < p->first) ++q;
+      else { u = std::min(u, p->second + q->second); ++p; ++q; }
+    }
+    return u;
+  }
+
+  // an upper bound of the distance from sample j's vertex to v: through a ring neighbour of v
+  // that j's run settled (+infinity if none)
+  double upper_distance(std::size_t j, Index v) const
+  {
+    double u = std::numeric_limits<double>::infinity();
+    for(std::size_t k = m_rings.begin[v]; k < m_rings.begin[v + 1]; ++k)
+      u = std::min(u, lookup(j, m_rings.ring[k]) + m_rings.length[k]);
+    return u;
   }
 
   // may the run of sample j wait (see run_all())?  Its source has not moved and it settled the
@@ -657,6 +758,7 @@ private:
   std::vector<std::unique_ptr<Xin_Wang_propagation> > m_engines;
   std::vector<char> m_prefetched;   // per sample: run by prefetch() since the last evaluate()
   std::vector<char> m_deferred;     // per sample: its run misses candidates it may not need (run_all())
+  std::vector<char> m_extended;     // per sample: its last run was extend_run()
   std::size_t m_last_radius_runs = 0;
   const std::vector<std::size_t>& m_component;   // per vertex (gd_none: in no face)
   std::size_t m_number_of_components;

@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -184,6 +185,8 @@ public:
     m_face_sources.clear();
     m_targets.clear();
     m_max_distance = infinity;
+    m_target_bound = infinity;
+    m_distance_to_targets = nullptr;
   }
 
   void add_vertex_source(Index v, Index label)
@@ -225,6 +228,21 @@ public:
       if(t >= m_mesh.number_of_vertices())
         throw std::invalid_argument("exact geodesics: target vertex is not a vertex of the mesh");
     m_targets = std::move(targets);
+    m_dirty = true;
+  }
+
+  /// A target run that skips what cannot lead to a target (a bounded search, as A* prunes):
+  /// `to_targets(v)` is a lower bound of the geodesic distance from vertex v to the nearest
+  /// target (such as the straight-line distance in space) and `bound` an upper bound of every
+  /// target's distance (the length of a real path to each).  An event whose distance plus
+  /// that lower bound, over its halfedge or at its vertex, exceeds `bound` is not processed:
+  /// no path through it reaches a target in time.  The targets' distances stay exact; every
+  /// other vertex's is only an upper bound, and settled_radius() means nothing for them.
+  /// Cleared by clear().
+  void set_target_pruning(const std::function<double(Index)>* to_targets, double bound)
+  {
+    m_distance_to_targets = to_targets;
+    m_target_bound = bound;
     m_dirty = true;
   }
 
@@ -348,6 +366,14 @@ private:
           prefetch(&m_hstate[nx.id]);
           const Index head = m_hstate[nx.id].pending_head();
           if(head != no_window) prefetch(&m_windows[head]);
+        }
+      }
+      if(m_distance_to_targets) {
+        const bool vertex = (e.id & vertex_bit) != 0;
+        const bool window = !vertex && m_algorithm == ICH;
+        if(cannot_reach_targets(vertex, window ? m_windows[e.id].halfedge : (e.id & ~vertex_bit), lower)) {
+          if(window) release(e.id);
+          continue;
         }
       }
       if(e.id & vertex_bit) {
@@ -573,6 +599,8 @@ private:
           m_dropped_min = std::min(m_dropped_min, lower_e);
           continue;
         }
+        if(m_distance_to_targets && cannot_reach_targets((e.id & vertex_bit) != 0, e.id & ~vertex_bit, lower_e))
+          continue;  // left pending
         if(e.id & vertex_bit) {
           const Index v = e.id & ~vertex_bit;
           if(e.key == key_of(m_dist[v])) process_vertex(v);
@@ -581,6 +609,17 @@ private:
         }
       }
     }
+  }
+
+  // set_target_pruning(): can no path through the event reach a target within the bound?
+  // Over a halfedge of length L from a to b, a lower bound g that changes by at most the
+  // distance moved (as the straight-line distance does) is at least (g(a) + g(b) - L) / 2.
+  // (Not counted in m_dropped_min: the targets' distances stay final.)
+  bool cannot_reach_targets(bool vertex, Index id, double lower) const
+  {
+    const std::function<double(Index)>& g = *m_distance_to_targets;
+    const double ahead = vertex ? g(id) : 0.5 * (g(m_mesh.source(id)) + g(m_mesh.target(id)) - m_mesh.length(id));
+    return lower + ahead > m_target_bound;
   }
 
   // Brings into the cache the pending windows of the halfedge events
@@ -1542,6 +1581,8 @@ private:
   std::vector<Index> m_source_faces;       // faces whose entry is set
   std::vector<Index> m_targets;
   double m_max_distance = infinity;
+  double m_target_bound = infinity;                                        // set_target_pruning()
+  const std::function<double(Index)>* m_distance_to_targets = nullptr;
   // target runs: the targets' distance bound once all are reached (windows and
   // vertex events at or beyond it are dropped), and the smallest key dropped
   double m_cut = infinity, m_dropped_min = infinity;
