@@ -509,18 +509,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // the Delaunay neighbour pairs: the labels at the two ends of a mesh edge
   // (vertex i of the rings is the triangulation's vertex i)
   auto pairs_from_labels = [&]() {
-    pairs.clear();
-    const std::vector<std::size_t>& label = internal::Geodesic_Delaunay_labelling_access::labels(dt);
-    for(std::size_t v = 0; v < nv; ++v)
-      for(std::size_t k = rings.begin[v]; k < rings.begin[v + 1]; ++k) {
-        if(rings.ring[k] < v) continue;   // (every edge is in the rings of both its ends)
-        const std::size_t a = (std::min)(label[v], label[rings.ring[k]]), b = (std::max)(label[v], label[rings.ring[k]]);
-        // (the edges around a vertex often join the same two cells: skip the repeats at once)
-        if(a < b && b != Triangulation::no_sample() && (pairs.empty() || pairs.back() != std::make_pair(a, b)))
-          pairs.emplace_back(a, b);
-      }
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    evolution.pairs_from_labels(internal::Geodesic_Delaunay_labelling_access::labels(dt), Triangulation::no_sample(), pairs);
   };
   auto relabel = [&]() {
     const auto t0 = std::chrono::steady_clock::now();

@@ -209,10 +209,13 @@ public:
     build_candidates(samples, rule.ring_depth);
     build_targets(m);
     prepare_runs(m);
+    std::vector<char> needed(m, 0);
+    for_each_in_parallel(m, [&](std::size_t j, Xin_Wang_propagation&) {
+      needed[j] = !m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j]) && !may_defer(samples, j);
+    }, 64);
     std::vector<std::size_t> jobs;
     for(std::size_t j = 0; j < m; ++j)
-      if(!m_targets[j].empty() && !serves(m_cache[j], samples[j], m_targets[j]) && !may_defer(samples, j))
-        jobs.push_back(j);
+      if(needed[j]) jobs.push_back(j);
     m_prefetched.assign(m, 0);
     for(std::size_t j : jobs) m_prefetched[j] = 1;
     std::atomic<std::size_t> next(0);
@@ -315,20 +318,37 @@ public:
       for(const auto& e : m_cache[j].settled)
         if(e.second < d[e.first] || (e.second == d[e.first] && j < l[e.first])) { d[e.first] = e.second; l[e.first] = j; }
     };
-    for(std::size_t j = 0; j < m; ++j)
-      if(m_cache[j].source == samples[j]) merge(j);
-    // the largest nearest distance of each component with samples (a vertex of no face, even a
-    // sample's, is its own: its run reached it at distance 0)
+    // by blocks of vertices over the threads (each block reads its part of every run: the
+    // runs' lists are sorted by vertex); then the largest nearest distance of each component
+    // with samples (a vertex of no face, even a sample's, is its own: its run reached it at
+    // distance 0)
     std::vector<char> sampled(m_number_of_components, 0);
     for(Index s : samples)
       if(m_component[s] != gd_none) sampled[m_component[s]] = 1;
+    const std::size_t blocks = 4 * m_threads;
+    std::vector<std::vector<double> > block_largest(blocks, std::vector<double>(m_number_of_components, 0.));
+    std::vector<char> unreached(blocks, 0);
+    for_each_in_parallel(blocks, [&](std::size_t b, Xin_Wang_propagation&) {
+      const Index lo = Index(nv * b / blocks), hi = Index(nv * (b + 1) / blocks);
+      auto by_vertex = [](const std::pair<Index, double>& e, Index v) { return e.first < v; };
+      for(std::size_t j = 0; j < m; ++j) {
+        if(m_cache[j].source != samples[j]) continue;
+        const auto& settled = m_cache[j].settled;
+        for(auto e = std::lower_bound(settled.begin(), settled.end(), lo, by_vertex); e != settled.end() && e->first < hi; ++e)
+          if(e->second < d[e->first] || (e->second == d[e->first] && j < l[e->first])) { d[e->first] = e->second; l[e->first] = j; }
+      }
+      std::vector<double>& largest = block_largest[b];
+      for(std::size_t v = lo; v < hi; ++v) {
+        const std::size_t c = m_component[v];
+        if(c == gd_none || !sampled[c]) continue;
+        if(!(d[v] < infinity)) { unreached[b] = 1; return; }
+        largest[c] = std::max(largest[c], d[v]);
+      }
+    });
+    for(char u : unreached) if(u) return decline();
     std::vector<double> largest(m_number_of_components, 0.);
-    for(std::size_t v = 0; v < nv; ++v) {
-      const std::size_t c = m_component[v];
-      if(c == gd_none || !sampled[c]) continue;
-      if(!(d[v] < infinity)) return decline();
-      largest[c] = std::max(largest[c], d[v]);
-    }
+    for(const auto& bl : block_largest)
+      for(std::size_t c = 0; c < m_number_of_components; ++c) largest[c] = std::max(largest[c], bl[c]);
     auto needed_radius = [&](std::size_t j) {
       const std::size_t c = m_component[samples[j]];
       return c == gd_none ? 0. : largest[c];
@@ -346,6 +366,32 @@ public:
       merge(j);
     }
     return true;
+  }
+
+  // The Delaunay neighbour pairs (a < b) of a labelling (per vertex of the rings, its sample's
+  // index, or `no_label`): the labels at the two ends of a mesh edge, sorted, without repeats.
+  // By blocks of vertices over the threads, joined in block order.
+  void pairs_from_labels(const std::vector<std::size_t>& label, std::size_t no_label,
+                         std::vector<std::pair<std::size_t, std::size_t> >& pairs)
+  {
+    const std::size_t nv = m_rings.number_of_vertices(), blocks = 4 * m_threads;
+    prepare_engines();
+    std::vector<std::vector<std::pair<std::size_t, std::size_t> > > found(blocks);
+    for_each_in_parallel(blocks, [&](std::size_t b, Xin_Wang_propagation&) {
+      std::vector<std::pair<std::size_t, std::size_t> >& out = found[b];
+      for(std::size_t v = nv * b / blocks; v < nv * (b + 1) / blocks; ++v)
+        for(std::size_t k = m_rings.begin[v]; k < m_rings.begin[v + 1]; ++k) {
+          const std::size_t a = label[v], c = label[m_rings.ring[k]];
+          // (the edges around a vertex often join the same two cells: skip the repeats at once)
+          if(a < c && c != no_label && (out.empty() || out.back() != std::make_pair(a, c))) out.emplace_back(a, c);
+        }
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+    });
+    pairs.clear();
+    for(const auto& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   }
 
   // the radius runs the last label_from_runs() did, or would have done when it declined for
@@ -470,7 +516,8 @@ private:
   void build_targets(std::size_t m)
   {
     m_targets.assign(m, std::vector<Index>());
-    for(std::size_t j = 0; j < m; ++j) {
+    prepare_engines();
+    for_each_in_parallel(m, [&](std::size_t j, Xin_Wang_propagation&) {
       std::vector<Index>& t = m_targets[j];
       for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1]; ++k) {
         const std::size_t i = m_nbr[k];
@@ -478,7 +525,7 @@ private:
       }
       std::sort(t.begin(), t.end());
       t.erase(std::unique(t.begin(), t.end()), t.end());
-    }
+    }, 64);
   }
 
   bool serves(const Cached_run& run, Index source, const std::vector<Index>& targets) const
@@ -496,6 +543,12 @@ private:
   {
     if(m_cache.size() != m) m_cache.assign(m, Cached_run());
     if(m_extended.size() != m) m_extended.assign(m, 0);
+    prepare_engines();
+  }
+
+  // one engine per thread (for_each_in_parallel() hands them out)
+  void prepare_engines()
+  {
     while(m_engines.size() < m_threads) {
       m_engines.emplace_back(new Xin_Wang_propagation(m_mesh));
       // small runs stop at the first bucket past their targets: finer buckets overshoot less
@@ -537,13 +590,14 @@ private:
     prepare_runs(m);
     m_deferred.assign(m, 0);
     std::vector<char> ran(m, 0);
+    for_each_in_parallel(m, [&](std::size_t j, Xin_Wang_propagation&) {
+      if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) return;
+      if(may_defer(samples, j)) m_deferred[j] = 1;
+      else ran[j] = 1;
+    }, 64);
     std::vector<std::size_t> jobs;
-    for(std::size_t j = 0; j < m; ++j) {
-      if(m_targets[j].empty() || serves(m_cache[j], samples[j], m_targets[j])) continue;
-      if(may_defer(samples, j)) { m_deferred[j] = 1; continue; }
-      jobs.push_back(j);
-      ran[j] = 1;
-    }
+    for(std::size_t j = 0; j < m; ++j)
+      if(ran[j]) jobs.push_back(j);
     run_jobs(samples, jobs);
     // the runs done ahead (prefetch()) are runs, not reuses (and count twice if run again)
     const bool prefetched = m_prefetched.size() == m;
