@@ -878,9 +878,11 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
 // theirs (Xin_Wang_propagation::set_target_pruning()) gives the targets the distances of the
 // same run unpruned, in every propagation scheme, and explores less.  Real meshes; per trial a
 // random source and a cluster of targets (a vertex and its ring) several edges away; the lower
-// bound is the straight-line distance, the upper bound the unpruned run's largest target
-// distance (as tight as a bound can be) or 1.2 times it.  Distances equal to 1e-12 relative
-// (the pruned run keeps a subset of the windows, which can round a distance otherwise).
+// bound is the straight-line distance, or the exact geodesic distance to the targets (from a
+// run from all of them: the tightest there is, which leaves little more than the shortest
+// paths); the upper bound is the unpruned run's largest target distance (as tight as a bound
+// can be) or 1.2 times it.  Distances equal to 1e-12 relative (the pruned run keeps a subset of
+// the windows, which can round a distance otherwise).
 TEST(Exact_geodesics, pruned_target_runs_keep_the_target_distances)
 {
   namespace I = SMGD::internal;
@@ -924,31 +926,43 @@ TEST(Exact_geodesics, pruned_target_runs_keep_the_target_distances)
         double largest = 0;
         for(I::Index t : targets) largest = std::max(largest, full.distance(t));
         ASSERT_TRUE(std::isfinite(largest));
-        const std::function<double(I::Index)> to_targets = [&](I::Index v) {
+        const std::function<double(I::Index)> straight = [&](I::Index v) {
           double least = std::numeric_limits<double>::infinity();
           for(I::Index t : targets)
             least = std::min(least, CGAL::squared_distance(m.point(vertex_descriptor(v)), m.point(vertex_descriptor(t))));
           return std::sqrt(least);
         };
-        for(double slack : {1., 1.2}) {
-          pruned.clear();
-          pruned.add_vertex_source(s, 0);
-          pruned.set_target_vertices(targets);
-          pruned.set_target_pruning(&to_targets, largest * slack * (1 + 1e-12));
-          pruned.propagate();
-          for(I::Index t : targets)
-            ASSERT_NEAR(pruned.distance(t), full.distance(t), 1e-12 * full.distance(t))
-              << name << " scheme " << int(a) << " source " << s << " target " << t << " slack " << slack;
-          EXPECT_LE(pruned.statistics().windows_created, full.statistics().windows_created);
-          windows_full += full.statistics().windows_created;
-          windows_pruned += pruned.statistics().windows_created;
-          ++trials;
-        }
+        P from_targets(im);
+        for(I::Index t : targets) from_targets.add_vertex_source(t, 0);
+        from_targets.propagate();
+        const std::function<double(I::Index)> geodesic = [&](I::Index v) {
+          const double d = from_targets.distance(v);
+          return std::isfinite(d) ? d : 0.;   // (another component: no bound)
+        };
+        for(const std::function<double(I::Index)>* to_targets : {&straight, &geodesic})
+          for(double slack : {1., 1.2}) {
+            pruned.clear();
+            pruned.add_vertex_source(s, 0);
+            pruned.set_target_vertices(targets);
+            pruned.set_target_pruning(to_targets, largest * slack * (1 + 1e-12));
+            pruned.propagate();
+            for(I::Index t : targets)
+              ASSERT_NEAR(pruned.distance(t), full.distance(t), 1e-12 * full.distance(t))
+                << name << " scheme " << int(a) << " source " << s << " target " << t << " slack " << slack
+                << (to_targets == &straight ? " straight" : " geodesic");
+            EXPECT_EQ(pruned.settled_radius(), 0.);
+            if(to_targets == &straight) {
+              windows_full += full.statistics().windows_created;
+              windows_pruned += pruned.statistics().windows_created;
+            }
+            ++trials;
+          }
       }
     }
   }
-  EXPECT_GT(trials, 50u);
-  // the point of it: a pruned run explores much less (measured: about a third of the windows)
+  EXPECT_GT(trials, 100u);
+  // the point of it: a pruned run explores much less (measured with the straight-line bound:
+  // 28 % of the windows)
   EXPECT_LT(double(windows_pruned), 0.8 * double(windows_full));
   std::printf("%zu pruned target runs: %zu windows against %zu unpruned\n", trials, windows_pruned, windows_full);
 }

@@ -402,7 +402,8 @@ TEST(Deferred_runs, decide_as_runs_done_afresh)
   const std::size_t nv = num_vertices(m);
   std::vector<vertex_descriptor> start;
   SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 300, std::back_inserter(start), P::random_seed(5));
-  const I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
+  I::Vertex_rings rings = I::build_vertex_rings(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
+  rings.point = I::vertex_points(m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m));   // (for extend_run())
   for(bool paper : {false, true}) {
     DT dt(m);
     dt.set_samples(start);

@@ -112,14 +112,6 @@ Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vi
     const double l = std::sqrt(CGAL::to_double(sq(get(vpm, source(h, tm)), get(vpm, target(h, tm)))));
     entries[fill[i]++] = Entry{Index(get(vim, source(h, tm))), char(border), l};
   }
-  r.point.resize(3 * nv);
-  for(auto v : vertices(tm)) {
-    const auto& p = get(vpm, v);
-    const std::size_t i = std::size_t(get(vim, v));
-    r.point[3 * i] = CGAL::to_double(p.x());
-    r.point[3 * i + 1] = CGAL::to_double(p.y());
-    r.point[3 * i + 2] = CGAL::to_double(p.z());
-  }
   r.ring.resize(entries.size());
   r.border_edge.resize(entries.size());
   r.length.resize(entries.size());
@@ -135,6 +127,22 @@ Vertex_rings build_vertex_rings(const TriangleMesh& tm, const VertexIndexMap& vi
     r.length[k] = entries[k].length;
   }
   return r;
+}
+
+// the points of the vertices, x y z by vertex index (Vertex_rings::point: only for geodesics
+// on the points' own edge lengths, whose distances they bound from below)
+template <class TriangleMesh, class VertexIndexMap, class Vpm>
+std::vector<double> vertex_points(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t nv, const Vpm& vpm)
+{
+  std::vector<double> point(3 * nv, 0.);
+  for(auto v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    const std::size_t i = std::size_t(get(vim, v));
+    point[3 * i] = CGAL::to_double(p.x());
+    point[3 * i + 1] = CGAL::to_double(p.y());
+    point[3 * i + 2] = CGAL::to_double(p.z());
+  }
+  return point;
 }
 
 // the border loops as vertex index sequences, with their lengths
@@ -424,9 +432,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   try {
     for(vertex_descriptor v : vertices(tm_in)) vertex_of[std::size_t(get(vim, v))] = v;
     rings = internal::build_vertex_rings(tm_in, vim, nv, vpm, gt);
-    // other edge lengths for the geodesics than the points': straight lines bound nothing
-    if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::edge_length_map_t>::value)
-      rings.point.clear();
+    // (with other edge lengths for the geodesics than the points', straight lines bound nothing)
+    if constexpr(CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_1, internal_np::edge_length_map_t>::value)
+      rings.point = internal::vertex_points(tm_in, vim, nv, vpm);
 
     // ---- initial samples
     const auto t_sampling = std::chrono::steady_clock::now();

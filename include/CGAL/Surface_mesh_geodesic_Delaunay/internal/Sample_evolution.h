@@ -47,8 +47,8 @@ struct Vertex_rings
   std::vector<char> border_edge;    // per ring entry
   std::vector<double> length;       // per ring entry: the edge's length
   std::vector<char> border_vertex;  // per vertex
-  // per vertex x, y, z: straight-line distances bound the geodesic ones from below (empty when
-  // the geodesics use other edge lengths than the points')
+  // per vertex x, y, z, or empty: straight-line distances that bound the geodesic ones from
+  // below (vertex_points(); only where the geodesics use the points' own edge lengths)
   std::vector<double> point;
 
   std::size_t number_of_vertices() const { return begin.empty() ? 0 : begin.size() - 1; }
@@ -218,11 +218,19 @@ public:
       if(needed[j]) jobs.push_back(j);
     m_prefetched.assign(m, 0);
     for(std::size_t j : jobs) m_prefetched[j] = 1;
+    const std::vector<Extension> plans = plan_extensions(samples, jobs);
     std::atomic<std::size_t> next(0);
     std::exception_ptr failure;
     std::chrono::steady_clock::time_point concurrent_end = std::chrono::steady_clock::now();
+    std::atomic<bool> work_failed(false);
+    std::exception_ptr work_failure;
     auto work = [&](Xin_Wang_propagation& engine) {
-      for(std::size_t k = next++; k < jobs.size(); k = next++) run_or_extend(samples, jobs[k], engine);
+      try {
+        for(std::size_t k = next++; k < jobs.size(); k = next++) run_or_extend(samples, jobs[k], plans[k], engine);
+      } catch(...) {   // (none may leave the OpenMP region)
+        if(!work_failed.exchange(true)) work_failure = std::current_exception();
+        next = jobs.size();
+      }
     };
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
 #pragma omp parallel num_threads(m_threads)
@@ -240,6 +248,7 @@ public:
     work(*m_engines[0]);
 #endif
     if(failure) std::rethrow_exception(failure);
+    if(work_failure) std::rethrow_exception(work_failure);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - concurrent_end).count();
   }
 
@@ -406,6 +415,15 @@ private:
   void for_each_in_parallel(std::size_t n, F f, int chunk = 1)
   {
     const long long count = static_cast<long long>(n);
+#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
+    // called inside a parallel region (prefetch()'s `concurrent()` on its first thread): on the
+    // calling thread, with its own engine, which it is not using meanwhile
+    if(omp_in_parallel()) {
+      Xin_Wang_propagation& engine = *m_engines[std::size_t(omp_get_thread_num())];
+      for(std::size_t k = 0; k < n; ++k) f(k, engine);
+      return;
+    }
+#endif
     std::exception_ptr failure;
     std::atomic<bool> failed(false);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
@@ -610,39 +628,54 @@ private:
 
   void run_jobs(const std::vector<Index>& samples, const std::vector<std::size_t>& jobs)
   {
+    const std::vector<Extension> plans = plan_extensions(samples, jobs);
     for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation& engine) {
-      run_or_extend(samples, jobs[q], engine);
+      run_or_extend(samples, jobs[q], plans[q], engine);
     });
   }
 
-  // the run sample j needs: extend_run() when its kept run has the same source, else run_one()
-  void run_or_extend(const std::vector<Index>& samples, std::size_t j, Xin_Wang_propagation& engine)
+  // what extend_run() needs: the targets a kept run misses and an upper bound of their distances
+  // (+infinity: no extension)
+  struct Extension
+  {
+    std::vector<Index> missing;
+    double bound = std::numeric_limits<double>::infinity();
+  };
+
+  // The extensions of the jobs whose kept run has the right source, planned before any of the
+  // jobs runs: a plan reads the kept runs of the sample's neighbours, which their own jobs
+  // rewrite (and reading them while they do would also make the bound depend on timing).
+  std::vector<Extension> plan_extensions(const std::vector<Index>& samples, const std::vector<std::size_t>& jobs)
+  {
+    std::vector<Extension> plans(jobs.size());
+    if(m_rings.point.size() != 3 * m_rings.number_of_vertices()) return plans;
+    for_each_in_parallel(jobs.size(), [&](std::size_t q, Xin_Wang_propagation&) {
+      if(m_cache[jobs[q]].source == samples[jobs[q]]) plans[q] = plan_extension(jobs[q]);
+    }, 8);
+    return plans;
+  }
+
+  // the run sample j needs: extend_run() when planned, else run_one()
+  void run_or_extend(const std::vector<Index>& samples, std::size_t j, const Extension& plan, Xin_Wang_propagation& engine)
   {
     m_extended[j] = 0;
-    if(m_cache[j].source == samples[j] && extend_run(j, engine)) { m_extended[j] = 1; return; }
+    if(std::isfinite(plan.bound) && extend_run(j, plan, engine)) { m_extended[j] = 1; return; }
     run_one(samples, j, engine);
   }
 
-  // Sample j's kept run has the right source but misses some of its targets (a neighbour moved,
-  // or is new): a run to those alone, bounded (Xin_Wang_propagation::set_target_pruning()) by
-  // the straight-line distance to them and by an upper bound of their distances (through a
-  // ring neighbour the kept run settled, upper_distance()).  It explores about the thin region
-  // between j and them instead of the disk around j.  Their exact distances join the kept run,
-  // whose radius and other vertices stay as they were.  False (nothing changed) when there are
-  // no points, or a missed target has no such bound.
-  bool extend_run(std::size_t j, Xin_Wang_propagation& engine)
+  // the targets sample j's kept run misses, and an upper bound of their distances from j: through
+  // a ring neighbour the kept run settled (upper_distance()), or for a target j's run did not come
+  // near, through a vertex both j's and a neighbour's runs settled, then the neighbour's run
+  Extension plan_extension(std::size_t j) const
   {
-    if(m_rings.point.size() != 3 * m_rings.number_of_vertices()) return false;
-    Cached_run& run = m_cache[j];
-    std::vector<Index> missing;
+    Extension plan;
     double bound = 0;
     // (meeting[k]: an upper bound of the distance from j to its k-th neighbour, once needed)
     std::vector<double> meeting(m_nbr_begin[j + 1] - m_nbr_begin[j], -1.);
     for(Index t : m_targets[j]) {
       if(std::isfinite(lookup(j, t))) continue;
-      missing.push_back(t);
+      plan.missing.push_back(t);
       double u = upper_distance(j, t);
-      // a target j's run did not come near: through a neighbour's vertex whose run settled it
       for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1] && !std::isfinite(u); ++k) {
         const std::size_t i = m_nbr[k];
         const double to_t = lookup(i, t);
@@ -653,8 +686,22 @@ private:
       }
       bound = std::max(bound, u);
     }
+    plan.bound = bound;
+    return plan;
+  }
+
+  // Sample j's kept run has the right source but misses some of its targets (a neighbour moved,
+  // or is new): a run to those alone (`plan`, plan_extension()), bounded
+  // (Xin_Wang_propagation::set_target_pruning()) by the straight-line distance to them and by
+  // the plan's upper bound of their distances.  It explores about the thin region between j and
+  // them instead of the disk around j.  Their exact distances join the kept run, whose radius
+  // and other vertices stay as they were.  False (nothing changed) if a target was not reached
+  // (not with a true bound).
+  bool extend_run(std::size_t j, const Extension& plan, Xin_Wang_propagation& engine)
+  {
+    Cached_run& run = m_cache[j];
+    const std::vector<Index>& missing = plan.missing;
     if(missing.empty()) return true;
-    if(!std::isfinite(bound)) return false;
     const double* p = m_rings.point.data();
     const std::function<double(Index)> to_missing = [&](Index v) {
       double least = std::numeric_limits<double>::infinity();
@@ -668,12 +715,12 @@ private:
     engine.add_vertex_source(run.source, 0);
     engine.set_target_vertices(missing);
     // (the bound with room for rounding: pruning less is always exact)
-    engine.set_target_pruning(&to_missing, bound * (1 + 1e-9) + 1e-12 * m_mesh.mean_edge_length());
+    engine.set_target_pruning(&to_missing, plan.bound * (1 + 1e-9) + 1e-12 * m_mesh.mean_edge_length());
     engine.propagate();
     std::vector<std::pair<Index, double> > found;
     for(Index t : missing) {
       const double d = engine.distance(t);
-      if(!std::isfinite(d)) return false;   // (not with a true bound)
+      if(!std::isfinite(d)) return false;
       found.emplace_back(t, d);
     }
     const std::size_t old_size = run.settled.size();

@@ -237,8 +237,8 @@ public:
   /// target's distance (the length of a real path to each).  An event whose distance plus
   /// that lower bound, over its halfedge or at its vertex, exceeds `bound` is not processed:
   /// no path through it reaches a target in time.  The targets' distances stay exact; every
-  /// other vertex's is only an upper bound, and settled_radius() means nothing for them.
-  /// Cleared by clear().
+  /// other vertex's is only an upper bound (settled_radius() is 0 after such a run).  For the
+  /// next propagate() only (then forgotten, as by clear()); not used by the incremental runs.
   void set_target_pruning(const std::function<double(Index)>* to_targets, double bound)
   {
     m_distance_to_targets = to_targets;
@@ -275,6 +275,12 @@ public:
 
     run_queue();
     if(m_keep_windows) index_windows_by_halfedge();
+    if(m_distance_to_targets) {
+      // (a pruned run settles no disk; the function may be gone after this run)
+      m_stop_key = 0;
+      m_distance_to_targets = nullptr;
+      m_target_bound = infinity;
+    }
     m_dirty = false;
   }
 
@@ -289,6 +295,8 @@ public:
   /// exact ties).  No windows are kept; radius and targets are not used.
   void set_vertex_field(const std::vector<double>& distance, const std::vector<Index>& label)
   {
+    m_distance_to_targets = nullptr;   // (see set_target_pruning())
+    m_target_bound = infinity;
     if(distance.size() != m_dist.size() || label.size() != m_label.size())
       throw std::invalid_argument("exact geodesics: the vertex field does not match the mesh");
     reset_results();
