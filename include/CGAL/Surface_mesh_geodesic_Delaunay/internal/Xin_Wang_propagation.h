@@ -233,7 +233,8 @@ public:
 
   /// A target run that skips what cannot lead to a target (a bounded search, as A* prunes):
   /// `to_targets(v)` is a lower bound of the geodesic distance from vertex v to the nearest
-  /// target (such as the straight-line distance in space) and `bound` an upper bound of every
+  /// target that changes along an edge by at most the distance moved (such as the straight-line
+  /// distance in space, or the geodesic distance itself) and `bound` an upper bound of every
   /// target's distance (the length of a real path to each).  An event whose distance plus
   /// that lower bound, over its halfedge or at its vertex, exceeds `bound` is not processed:
   /// no path through it reaches a target in time.  The targets' distances stay exact; every
