@@ -323,9 +323,13 @@ public:
     d.assign(nv, infinity);
     l.assign(nv, no_label);
     auto decline = [&]() { d.clear(); l.clear(); return false; };
-    auto merge = [&](std::size_t j) {
-      for(const auto& e : m_cache[j].settled)
-        if(e.second < d[e.first] || (e.second == d[e.first] && j < l[e.first])) { d[e.first] = e.second; l[e.first] = j; }
+    // run j's distances to the vertices in [lo, hi) (its list is sorted by vertex)
+    auto merge = [&](std::size_t j, Index lo, Index hi) {
+      const auto& settled = m_cache[j].settled;
+      auto e = std::lower_bound(settled.begin(), settled.end(), lo,
+                                [](const std::pair<Index, double>& x, Index v) { return x.first < v; });
+      for(; e != settled.end() && e->first < hi; ++e)
+        if(e->second < d[e->first] || (e->second == d[e->first] && j < l[e->first])) { d[e->first] = e->second; l[e->first] = j; }
     };
     // by blocks of vertices over the threads (each block reads its part of every run: the
     // runs' lists are sorted by vertex); then the largest nearest distance of each component
@@ -339,13 +343,8 @@ public:
     std::vector<char> unreached(blocks, 0);
     for_each_in_parallel(blocks, [&](std::size_t b, Xin_Wang_propagation&) {
       const Index lo = Index(nv * b / blocks), hi = Index(nv * (b + 1) / blocks);
-      auto by_vertex = [](const std::pair<Index, double>& e, Index v) { return e.first < v; };
-      for(std::size_t j = 0; j < m; ++j) {
-        if(m_cache[j].source != samples[j]) continue;
-        const auto& settled = m_cache[j].settled;
-        for(auto e = std::lower_bound(settled.begin(), settled.end(), lo, by_vertex); e != settled.end() && e->first < hi; ++e)
-          if(e->second < d[e->first] || (e->second == d[e->first] && j < l[e->first])) { d[e->first] = e->second; l[e->first] = j; }
-      }
+      for(std::size_t j = 0; j < m; ++j)
+        if(m_cache[j].source == samples[j]) merge(j, lo, hi);
       std::vector<double>& largest = block_largest[b];
       for(std::size_t v = lo; v < hi; ++v) {
         const std::size_t c = m_component[v];
@@ -372,7 +371,7 @@ public:
     });
     for(std::size_t j : short_runs) {
       if(!(m_cache[j].radius >= needed_radius(j))) return decline();
-      merge(j);
+      merge(j, 0, Index(nv));
     }
     return true;
   }
@@ -384,7 +383,6 @@ public:
                          std::vector<std::pair<std::size_t, std::size_t> >& pairs)
   {
     const std::size_t nv = m_rings.number_of_vertices(), blocks = 4 * m_threads;
-    prepare_engines();
     std::vector<std::vector<std::pair<std::size_t, std::size_t> > > found(blocks);
     for_each_in_parallel(blocks, [&](std::size_t b, Xin_Wang_propagation&) {
       std::vector<std::pair<std::size_t, std::size_t> >& out = found[b];
@@ -408,13 +406,14 @@ public:
   std::size_t radius_runs_of_last_labelling() const { return m_last_radius_runs; }
 
 private:
-  // f(k, engine) for k in [0, n), over the threads, one engine each
+  // f(k, engine) for k in [0, n), over the threads, one engine each (made here if need be)
   // (an exception in one of them, such as std::bad_alloc, is rethrown here after the others:
   // none may leave an OpenMP region)
   template <class F>
   void for_each_in_parallel(std::size_t n, F f, int chunk = 1)
   {
     const long long count = static_cast<long long>(n);
+    prepare_engines();   // (a no-op once they exist, as they do in the nested case below)
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
     // called inside a parallel region (prefetch()'s `concurrent()` on its first thread): on the
     // calling thread, with its own engine, which it is not using meanwhile
@@ -534,7 +533,6 @@ private:
   void build_targets(std::size_t m)
   {
     m_targets.assign(m, std::vector<Index>());
-    prepare_engines();
     for_each_in_parallel(m, [&](std::size_t j, Xin_Wang_propagation&) {
       std::vector<Index>& t = m_targets[j];
       for(std::size_t k = m_nbr_begin[j]; k < m_nbr_begin[j + 1]; ++k) {
