@@ -745,11 +745,12 @@ TEST(Output_optimisation, closest_point_in_a_triangle_matches_CGAL)
   }
 }
 
-// The fit to the input (last step of the output optimisation) moves the vertices along their
-// normals only: the same faces as without it, most vertices off the input, no self-intersection,
-// the shape targets kept, and the output closer to the input.  Measured on bunny00 -> 2,000
-// (seed 1): symmetric Hausdorff distance 0.92 -> 0.63 % of the diagonal; asserted: below 0.8
-// times the unfitted one.
+// The fit to the input (last step of the output optimisation: the moves along the normals, then
+// the local moves that lower the largest distances) keeps the faces: the same faces as without
+// it, most vertices off the input, no self-intersection, the shape targets kept, and the output
+// closer to the input.  Measured on bunny00 -> 2,000 (seed 1): symmetric Hausdorff distance
+// 0.92 % of the diagonal without the fit, 0.665 % with the normal moves only, 0.37 % with the
+// peaks lowered; asserted: below 0.5 times the unfitted one (the normal moves alone fail it).
 TEST(Output_optimisation, the_fit_to_the_input_lowers_the_Hausdorff_distance)
 {
   const Mesh& m = cached_mesh("bunny00");
@@ -777,7 +778,57 @@ TEST(Output_optimisation, the_fit_to_the_input_lowers_the_Hausdorff_distance)
   EXPECT_FALSE(q.topology.self_intersecting);
   EXPECT_GE(q.q_min, 0.6);
   EXPECT_GE(q.min_angle_degrees, 30.);
-  EXPECT_LT(q.hausdorff_percent_of_diagonal, 0.8 * q_on.hausdorff_percent_of_diagonal);
+  EXPECT_LT(q.hausdorff_percent_of_diagonal, 0.5 * q_on.hausdorff_percent_of_diagonal);
+  EXPECT_GT(r.peak_moves, 0u);
+  EXPECT_EQ(r_on.peak_moves, 0u);
+}
+
+// walk_to_nearest_face() over the input, as lower_deviation_peaks() walks: from the face of the
+// input nearest to an output vertex, to a point of an output face near that corner.  Off the
+// surface, a face's nearest point is often a corner, which its edge neighbours share: without
+// the faces around that corner the walk stops there, short of the nearest face.  On the output
+// of bunny00 -> 2,000 (seed 1), the 4 points of each face a quarter of the way from a corner to
+// the other two, to the centroid and to the opposite edge's midpoint; measured: 546 of 15,984
+// stop short without (up to 610 times the distance), 2 with.  Asserted: with the corners, at
+// most 1 % stop short, and at most a fifth as many as without.
+TEST(Output_optimisation, walks_through_corners_reach_the_nearest_input_face)
+{
+  const Mesh& m = cached_mesh("bunny00");
+  Mesh out;
+  SMGD::isotropic_simplification(m, out, P::number_of_vertices(2000).random_seed(1u));
+  typedef SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> Input;
+  const Input input(m, get(CGAL::vertex_point, m));
+  std::size_t trials = 0, short_with = 0, short_without = 0;
+  double worst_ratio = 1;
+  for(auto f : faces(out)) {
+    std::vector<Point> corner;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, out), out)) corner.push_back(out.point(v));
+    const Point centroid = CGAL::centroid(corner[0], corner[1], corner[2]);
+    const Mesh::Face_index start = input.closest_point_and_face(corner[0]).second;
+    for(const Point& towards : {corner[1], corner[2], centroid, CGAL::midpoint(corner[1], corner[2])}) {
+      const Point q = corner[0] + 0.25 * (towards - corner[0]);
+      const double exact = CGAL::squared_distance(q, input.closest_point_and_face(q).first);
+      Mesh::Face_index at = start;
+      const double with = CGAL::squared_distance(q, input.closest_point_near(q, at, true));
+      at = start;
+      const double without = CGAL::squared_distance(q, input.closest_point_near(q, at, false));
+      ++trials;
+      EXPECT_GE(with, exact * (1 - 1e-9) - 1e-30);
+      if(with > exact * (1 + 1e-6) + 1e-30) ++short_with;
+      if(without > exact * (1 + 1e-6) + 1e-30) {
+        ++short_without;
+        worst_ratio = (std::max)(worst_ratio, std::sqrt(without / (std::max)(exact, 1e-300)));
+      }
+    }
+  }
+  RecordProperty("trials", int(trials));
+  RecordProperty("short_with", int(short_with));
+  RecordProperty("short_without", int(short_without));
+  RecordProperty("worst_ratio_without", std::to_string(worst_ratio));
+  std::printf("walks: %zu trials, %zu short with corners, %zu without (worst %.1f times the distance)\n",
+              trials, short_with, short_without, worst_ratio);
+  EXPECT_LE(short_with, trials / 100);
+  EXPECT_LE(5 * short_with, short_without);
 }
 
 // A flip's guards see its own two triangles: on armadillo -> 2,000 with seed 2 a valence flip

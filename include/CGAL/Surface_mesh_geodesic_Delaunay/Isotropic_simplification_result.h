@@ -83,6 +83,9 @@ struct Isotropic_simplification_result
   /// the number of output vertices moved off the input surface along their normals by the fit
   /// to the input (`fit_to_input`)
   std::size_t fitted_vertices = 0;
+  /// the number of moves kept, after the fit, that lower the largest distances between the
+  /// output and the input (`fit_to_input`; a vertex can move in several rounds)
+  std::size_t peak_moves = 0;
   /// seconds spent choosing the initial samples
   double seconds_sampling = 0;
   /// seconds spent on the triangulation of the initial samples and its candidates' distances

@@ -18,6 +18,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace CGAL {
 namespace Surface_mesh_geodesic_Delaunay {
@@ -78,11 +79,16 @@ void face_corners(const Graph& g, const Vpm& vpm, typename boost::graph_traits<G
 // A walk over the faces of `g` towards q: from the face `at`, to the neighbour across an edge
 // that is nearest to q while one is strictly nearer, at most `max_steps` times.  `at` becomes
 // the face reached, w the weights of its point nearest to q, a, b, c its corners.  Returns the
-// squared distance from q to that point.
+// squared distance from q to that point.  With `through_corners`, when that point is a corner
+// the faces around the corner are neighbours too: off the surface, the nearest point of a face
+// is often a corner, which its edge neighbours share, so without them the walk stops there
+// short of the nearest face (measured on the output of bunny00 -> 2,000, walks over the input
+// from a corner's nearest face to points of its faces: 546 of 15,984 stopped short, up to 610
+// times too far, and 2 with the corners; with 7 points per face, 2,040 of 3,996 faces had one).
 template <class Graph, class Vpm>
 double walk_to_nearest_face(const Graph& g, const Vpm& vpm, const double q[3],
                             typename boost::graph_traits<Graph>::face_descriptor& at, double w[3],
-                            double a[3], double b[3], double c[3], int max_steps)
+                            double a[3], double b[3], double c[3], int max_steps, bool through_corners = false)
 {
   typedef typename boost::graph_traits<Graph>::face_descriptor face_descriptor;
   const face_descriptor null_face = boost::graph_traits<Graph>::null_face();
@@ -91,17 +97,29 @@ double walk_to_nearest_face(const Graph& g, const Vpm& vpm, const double q[3],
   for(int step = 0; step < max_steps; ++step) {
     face_descriptor nearer = null_face;
     double nearer_w[3], nearer_a[3], nearer_b[3], nearer_c[3];
-    for(auto h : CGAL::halfedges_around_face(halfedge(at, g), g)) {
-      const face_descriptor f = face(opposite(h, g), g);
-      if(f == null_face) continue;
+    auto consider = [&](face_descriptor f) {
+      if(f == null_face || f == at) return;
       double fw[3], fa[3], fb[3], fc[3];
       face_corners(g, vpm, f, fa, fb, fc);
       const double d = closest_point_in_triangle(q, fa, fb, fc, fw);
-      if(!(d < best)) continue;
+      if(!(d < best)) return;
       best = d;
       nearer = f;
       std::copy(fw, fw + 3, nearer_w);
       std::copy(fa, fa + 3, nearer_a); std::copy(fb, fb + 3, nearer_b); std::copy(fc, fc + 3, nearer_c);
+    };
+    int corner = -1;
+    if(through_corners)
+      for(int k = 0; k < 3; ++k)
+        if(w[k] == 1) corner = k;
+    const auto h0 = halfedge(at, g);
+    if(corner < 0) {
+      for(auto h : CGAL::halfedges_around_face(h0, g)) consider(face(opposite(h, g), g));
+    } else {
+      // corner k is the source of h0 (0), its target (1) or the target of next(h0) (2)
+      const auto hc = corner == 0 ? prev(h0, g) : (corner == 1 ? h0 : next(h0, g));
+      for(auto h : CGAL::halfedges_around_target(hc, g)) consider(face(h, g));
+      for(auto h : CGAL::halfedges_around_face(h0, g)) consider(face(opposite(h, g), g));
     }
     if(nearer == null_face) break;
     at = nearer;
@@ -109,6 +127,34 @@ double walk_to_nearest_face(const Graph& g, const Vpm& vpm, const double q[3],
     std::copy(nearer_a, nearer_a + 3, a); std::copy(nearer_b, nearer_b + 3, b); std::copy(nearer_c, nearer_c + 3, c);
   }
   return best;
+}
+
+// The face of `g` nearest to q reached from the vertex `from`: the nearest face of its star,
+// then walk_to_nearest_face() from it (`through_corners` passed on).  `at` becomes that face
+// (the null face when `from` is the null vertex or has no face), w the weights of its point
+// nearest to q.  Returns the squared distance (infinity without a face).
+template <class Graph, class Vpm>
+double nearest_face_from_vertex(const Graph& g, const Vpm& vpm, const double q[3],
+                                typename boost::graph_traits<Graph>::vertex_descriptor from,
+                                typename boost::graph_traits<Graph>::face_descriptor& at, double w[3], int max_steps,
+                                bool through_corners = false)
+{
+  typedef typename boost::graph_traits<Graph>::face_descriptor face_descriptor;
+  const face_descriptor null_face = boost::graph_traits<Graph>::null_face();
+  at = null_face;
+  double best = std::numeric_limits<double>::infinity();
+  if(from == boost::graph_traits<Graph>::null_vertex() || halfedge(from, g) == boost::graph_traits<Graph>::null_halfedge())
+    return best;
+  double a[3], b[3], c[3];
+  for(auto h : CGAL::halfedges_around_target(from, g)) {
+    const face_descriptor f = face(h, g);
+    if(f == null_face) continue;
+    face_corners(g, vpm, f, a, b, c);
+    const double d = closest_point_in_triangle(q, a, b, c, w);
+    if(d < best) { best = d; at = f; }
+  }
+  if(at == null_face) return best;
+  return walk_to_nearest_face(g, vpm, q, at, w, a, b, c, max_steps, through_corners);
 }
 
 } // namespace internal

@@ -30,6 +30,41 @@ namespace Surface_mesh_geodesic_Delaunay {
 namespace internal {
 
 /*
+ * Moves that made the output cut through itself go back: the vertices of the faces that
+ * intersect another face (PMP::self_intersections) are put back where `moved` (vertex, position
+ * before) says, latest move first, so that a vertex moved several times ends where it started;
+ * at most 4 rounds.  Returns the number of entries of `moved` undone (they get the null vertex).
+ */
+template <class Kernel, class PolygonMesh, class OutputVpm>
+std::size_t undo_intersecting_moves(PolygonMesh& out, const OutputVpm& vpm,
+                                    std::vector<std::pair<typename boost::graph_traits<PolygonMesh>::vertex_descriptor,
+                                                          typename Kernel::Point_3> >& moved)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  const vertex_descriptor null_vertex = boost::graph_traits<PolygonMesh>::null_vertex();
+  std::size_t undone = 0;
+  for(int round = 0; round < 4 && undone < moved.size(); ++round) {
+    const std::vector<face_descriptor> intersecting = faces_that_intersect<Kernel>(out, vpm);
+    if(intersecting.empty()) break;
+    auto bad = get(CGAL::dynamic_vertex_property_t<bool>(), out);
+    for(vertex_descriptor v : vertices(out)) put(bad, v, false);
+    for(face_descriptor f : intersecting)
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, out), out)) put(bad, v, true);
+    std::size_t this_round = 0;
+    for(auto it = moved.rbegin(); it != moved.rend(); ++it) {
+      if(it->first == null_vertex || !get(bad, it->first)) continue;
+      put(vpm, it->first, it->second);
+      it->first = null_vertex;
+      ++this_round;
+    }
+    undone += this_round;
+    if(this_round == 0) break;
+  }
+  return undone;
+}
+
+/*
  * Fitting the output to the input, last in the output optimisation.  The output's vertices lie
  * on the input surface, so on every curved part its triangles are chords, all on one side of
  * the surface: the distance between the two is the chords' sagitta, largest at the tips and
@@ -67,7 +102,6 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
   typedef typename Kernel::Point_3 Point;
   typedef typename Kernel::Vector_3 Vector;
   const face_descriptor null_face = boost::graph_traits<PolygonMesh>::null_face();
-  const vertex_descriptor null_vertex = boost::graph_traits<PolygonMesh>::null_vertex();
   auto cross = Kernel().construct_cross_product_vector_3_object();
 
   // the vertices' unit normals (the sum of the incident triangles' area vectors)
@@ -99,20 +133,12 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
     const std::size_t i = std::size_t(ii);
     Match& m = match[i];
     m.face = null_face;
-    if(i >= start.size() || start[i] == null_vertex || halfedge(start[i], out) == boost::graph_traits<PolygonMesh>::null_halfedge())
-      continue;
+    if(i >= start.size()) continue;
     const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
-    // the nearest face of the start's star, then the walk from it
-    double best = std::numeric_limits<double>::infinity(), a[3], b[3], c[3], w[3];
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(start[i], out)) {
-      const face_descriptor f = face(h, out);
-      if(f == null_face) continue;
-      face_corners(out, vpm, f, a, b, c);
-      const double d = closest_point_in_triangle(p, a, b, c, w);
-      if(d < best) { best = d; m.face = f; }
-    }
+    const double best = nearest_face_from_vertex(out, vpm, p, start[i], m.face, m.w, 16);
     if(m.face == null_face) continue;
-    best = walk_to_nearest_face(out, vpm, p, m.face, m.w, a, b, c, 16);
+    double a[3], b[3], c[3];
+    face_corners(out, vpm, m.face, a, b, c);
     // the distance, signed by the side of the normal interpolated from the corners' normals
     // at the closest point: whichever face of an edge or a vertex that point is found on, the
     // same value (the face's own normal can give either sign there, at a sharp fold)
@@ -178,26 +204,7 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
     moved.emplace_back(v, old);
   }
 
-  // ---- moves that made the output cut through itself go back
-  std::size_t kept = moved.size();
-  for(int round = 0; round < 4 && kept > 0; ++round) {
-    const std::vector<face_descriptor> intersecting = faces_that_intersect<Kernel>(out, vpm);
-    if(intersecting.empty()) break;
-    auto bad = get(CGAL::dynamic_vertex_property_t<bool>(), out);
-    for(vertex_descriptor v : vertices(out)) put(bad, v, false);
-    for(face_descriptor f : intersecting)
-      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, out), out)) put(bad, v, true);
-    std::size_t undone = 0;
-    for(auto& mv : moved) {
-      if(mv.first == null_vertex || !get(bad, mv.first)) continue;
-      put(vpm, mv.first, mv.second);
-      mv.first = null_vertex;
-      ++undone;
-    }
-    kept -= undone;
-    if(undone == 0) break;
-  }
-  return kept;
+  return moved.size() - undo_intersecting_moves<Kernel>(out, vpm, moved);
 }
 
 } // namespace internal

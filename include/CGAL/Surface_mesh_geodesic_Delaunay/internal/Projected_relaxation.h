@@ -466,22 +466,37 @@ public:
 
   double squared_distance_to_input(const Point& p) const { return CGAL::to_double(m_tree.squared_distance(p)); }
 
-private:
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor input_face;
+
+  // the point of the input nearest to p, and its face (by the search tree)
+  std::pair<Point, input_face> closest_point_and_face(const Point& p) const
+  {
+    const auto found = m_tree.closest_point_and_primitive(p);
+    return std::make_pair(found.first, found.second);
+  }
+
+  // the same, from a known point of the input and its face (near p: the search then prunes
+  // most of the tree from the start; the answer is the same)
+  std::pair<Point, input_face> closest_point_and_face(const Point& p, const std::pair<Point, input_face>& hint) const
+  {
+    const auto found = m_tree.closest_point_and_primitive(p, typename Tree::Point_and_primitive_id(hint.first, hint.second));
+    return std::make_pair(found.first, found.second);
+  }
 
   // The point of the input nearest to p found by a walk over the input's faces from `face`
   // (to the neighbour across an edge that is nearest, while one is nearer; `at` is updated):
   // for the short moves of the local searches, where the search tree's global answer costs
   // several times more (and can jump to another sheet of a thin part).
-  Point closest_point_near(const Point& p, input_face& at) const
+  Point closest_point_near(const Point& p, input_face& at, bool through_corners = false) const
   {
     const double q[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     double w[3], a[3], b[3], c[3];
-    walk_to_nearest_face(m_tm, m_vpm, q, at, w, a, b, c, 256);
+    walk_to_nearest_face(m_tm, m_vpm, q, at, w, a, b, c, 256, through_corners);
     return Point(w[0] * a[0] + w[1] * b[0] + w[2] * c[0], w[0] * a[1] + w[1] * b[1] + w[2] * c[1],
                  w[0] * a[2] + w[1] * b[2] + w[2] * c[2]);
   }
 
+private:
   Tree m_tree;
   double m_fidelity;
   const TriangleMesh& m_tm;
