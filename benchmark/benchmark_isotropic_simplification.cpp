@@ -19,7 +19,9 @@
 //     sample count (smallest |log(V/Vp)| + |log(S/Sp)|), with the ratio paper / ours of the time
 //     per iteration (the paper: one Xeon 2.66 GHz workstation, 2012).
 // (b) Quality at equal vertex count against CGAL 5.5: bunny00, armadillo, refined_elephant to
-//     2,000 vertices and bunny00 to 5,000.  Ours (default and paper modes),
+//     2,000 vertices, bunny00 to 5,000, and stanford-bunny (the 35K scan with 5 holes of
+//     ../shared/meshes, issue 5's "bunny 35K"; skipped with a message where it is missing) to
+//     5,000.  Ours (default and paper modes),
 //     PMP::isotropic_remeshing (target edge length tuned by a secant on log(count) against
 //     log(length) until the count is within 3 % of the target; K iterations, default 5: on
 //     bunny00 -> 2,000 it gives the Qavg 0.91 / Qmin 0.62 quoted in issue 5), and
@@ -352,7 +354,8 @@ std::vector<std::string> quality_cells(const std::string& method, const Mesh& ou
 void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned remeshing_iterations, bool ours_only)
 {
   struct Row { std::string mesh; std::size_t target; };
-  const std::vector<Row> rows = {{"bunny00", 2000}, {"armadillo", 2000}, {"refined_elephant", 2000}, {"bunny00", 5000}};
+  const std::vector<Row> rows = {{"bunny00", 2000}, {"armadillo", 2000}, {"refined_elephant", 2000}, {"bunny00", 5000},
+                                 {"stanford-bunny", 5000}};
 
   std::cout << "\n== (b) quality at equal vertex count against CGAL " << CGAL_VERSION_STR << " ==  (time: median of "
             << repeats << " runs of the final run, 1 when it takes over 5 s; ours with " << threads << " threads, CGAL one thread;"
@@ -409,7 +412,7 @@ void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned 
       << check(q_ours.q_min >= 0.6) << "; min angle " << fixed(q_ours.min_angle_degrees, 1) << " "
       << check(q_ours.min_angle_degrees >= 30.) << "; edge CV " << fixed(q_ours.edge_length_cv, 3) << " "
       << check(q_ours.edge_length_cv <= 0.10);
-    if(row.mesh == "bunny00" && row.target == 5000)
+    if(row.target == 5000)   // the target's figure is Geogram's on the 35K bunny -> 5,000
       s << "; Hausdorff " << fixed(q_ours.hausdorff_percent_of_diagonal, 3) << " % "
         << check(q_ours.hausdorff_percent_of_diagonal <= 0.31);
     summary.push_back(s.str());

@@ -45,7 +45,7 @@ namespace internal {
  * of step 1/4 without the corners: 12 points; with the 7 points of a step-1/2 grid and the
  * centroids, refined_elephant -> 2,000 kept 0.49 % where an edge's largest distance was a fifth
  * of the way along it).  The distance of a vertex's star: the largest over its faces and the
- * vertex itself, the star's points re-matched to its nearest face.  Each round, every interior
+ * vertex itself, the star's points re-matched to its nearest face.  Each round, every
  * vertex whose star reaches `share` times the largest distance (the round's threshold) moves,
  * largest first, by a pattern search (the normal and two tangents, from half the star's
  * distance, halved when no direction gains, stopped once the star is under the threshold: going
@@ -65,9 +65,12 @@ namespace internal {
  * under what is compared: under the round's threshold for a face, under the star's largest
  * distance so far in a search.  There, too, a distance moves by at most as much as what moves
  * (a sample point; the star, for a matched input point), which bounds it from its value at the
- * start.  Border vertices stay.  The measures at the start run on `threads` threads, the rounds
- * in order: the result does not depend on the number of threads.  Returns the number of moves
- * kept.
+ * start.  Border vertices stay on the input's border vertices (the border loops are kept by
+ * samples that stay there): on scans with holes the largest distances are then left at the
+ * holes' jagged borders, which the output's border edges cut across (stanford-bunny, 5 holes,
+ * -> 5,000: 0.470 %; 0.310 % in a trial that moved them in 3D as well, off the border).  The
+ * measures at the start run on `threads` threads, the rounds in order: the result does not
+ * depend on the number of threads.  Returns the number of moves kept.
  *
  * Measured (seed 1, share 0.8, 4 rounds; symmetric Hausdorff distance in % of the diagonal by
  * mesh_quality.h's sampling, before -> after): bunny00 -> 2,000 0.665 -> 0.370, -> 5,000 0.408 ->
@@ -92,7 +95,6 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   const face_descriptor null_face = boost::graph_traits<PolygonMesh>::null_face();
   const halfedge_descriptor null_halfedge = boost::graph_traits<PolygonMesh>::null_halfedge();
   auto cross = Kernel().construct_cross_product_vector_3_object();
-  (void)threads;
 
   // ---- numbering (the parallel loops below write into vectors only)
   std::vector<vertex_descriptor> vertex_list;
@@ -148,37 +150,30 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   std::vector<char> movable(nv, 0);
   for(std::size_t k = 0; k < nv; ++k)
     movable[k] = halfedge(vertex_list[k], out) != null_halfedge && !CGAL::is_border(vertex_list[k], out);
-  {
-    const long long n = static_cast<long long>(nv);
+  // f(i) for i in [0, n), on `threads` threads (each i writes only its own entries)
+  auto for_each_index = [threads](std::size_t n, const auto& f) {
+    const long long nn = static_cast<long long>(n);
 #ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 256) num_threads((std::max)(1u, threads))
+#pragma omp parallel for schedule(dynamic, 64) num_threads((std::max)(1u, threads))
 #endif
-    for(long long kk = 0; kk < n; ++kk) {
-      const std::size_t k = std::size_t(kk);
-      const Point p = get(vpm, vertex_list[k]);
-      vertex_foot[k] = input.closest_point_and_face(p);
-      vertex_error[k] = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, vertex_foot[k].first)));
-    }
-  }
+    for(long long i = 0; i < nn; ++i) f(std::size_t(i));
+  };
+  for_each_index(nv, [&](std::size_t k) {
+    const Point p = get(vpm, vertex_list[k]);
+    vertex_foot[k] = input.closest_point_and_face(p);
+    vertex_error[k] = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, vertex_foot[k].first)));
+  });
 
   // ---- the input points matched to the output (as in fit_to_input())
   const std::size_t np = points.size();
   std::vector<face_descriptor> matched(np, null_face);
   std::vector<double> point_error(np, 0.);
-  {
-    const long long n = static_cast<long long>(np);
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 256) num_threads((std::max)(1u, threads))
-#endif
-    for(long long ii = 0; ii < n; ++ii) {
-      const std::size_t i = std::size_t(ii);
-      if(i >= start.size()) continue;
-      const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
-      double w[3];
-      const double d = nearest_face_from_vertex(out, vpm, p, start[i], matched[i], w, 16, true);
-      if(matched[i] != null_face) point_error[i] = std::sqrt(d);
-    }
-  }
+  for_each_index((std::min)(np, start.size()), [&](std::size_t i) {
+    const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+    double w[3];
+    const double d = nearest_face_from_vertex(out, vpm, p, start[i], matched[i], w, 16, true);
+    if(matched[i] != null_face) point_error[i] = std::sqrt(d);
+  });
   std::vector<std::vector<std::size_t> > on_face(nf);
   for(std::size_t i = 0; i < np; ++i)
     if(matched[i] != null_face) on_face[get(face_number, matched[i])].push_back(i);
@@ -218,21 +213,14 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     for(int j = 0; j < S; ++j) e = (std::max)(e, sample_distance[S * k + j]);
     face_out[k] = e;
   };
-  {
-    const long long n = static_cast<long long>(nf);
-#ifdef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_USE_OPENMP
-#pragma omp parallel for schedule(dynamic, 64) num_threads((std::max)(1u, threads))
-#endif
-    for(long long kk = 0; kk < n; ++kk) {
-      const std::size_t k = std::size_t(kk);
-      const halfedge_descriptor h = halfedge(face_list[k], out);
-      const std::size_t corner[3] = {get(vertex_number, source(h, out)), get(vertex_number, target(h, out)),
-                                     get(vertex_number, target(next(h, out), out))};
-      for(int j = 0; j < S; ++j) sample_foot[S * k + j] = vertex_foot[corner[nearest_corner[j]]];
-      measure_out(k, std::numeric_limits<double>::infinity());
-      measure_in(k);
-    }
-  }
+  for_each_index(nf, [&](std::size_t k) {
+    const halfedge_descriptor h = halfedge(face_list[k], out);
+    const std::size_t corner[3] = {get(vertex_number, source(h, out)), get(vertex_number, target(h, out)),
+                                   get(vertex_number, target(next(h, out), out))};
+    for(int j = 0; j < S; ++j) sample_foot[S * k + j] = vertex_foot[corner[nearest_corner[j]]];
+    measure_out(k, std::numeric_limits<double>::infinity());
+    measure_in(k);
+  });
   auto face_error = [&](std::size_t k) { return (std::max)(face_in[k], face_out[k]); };
 
   // ---- the star of vertex number `kv` with the vertex at p: its largest distance, exact, but
