@@ -50,6 +50,7 @@
 
 #include "benchmark_harness.h"
 #include "mesh_quality.h"
+#include "../examples/command_line_support.h"   // the command-line programs' reader (with repair)
 
 #include <smgd_support/data.h>
 
@@ -353,9 +354,11 @@ std::vector<std::string> quality_cells(const std::string& method, const Mesh& ou
 
 void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned remeshing_iterations, bool ours_only)
 {
-  struct Row { std::string mesh; std::size_t target; };
-  const std::vector<Row> rows = {{"bunny00", 2000}, {"armadillo", 2000}, {"refined_elephant", 2000}, {"bunny00", 5000},
-                                 {"stanford-bunny", 5000}};
+  // `repair`: read as the command-line program reads (the scan has duplicate points that make
+  // CGAL's reader's mesh invalid)
+  struct Row { std::string mesh; std::size_t target; bool repair; };
+  const std::vector<Row> rows = {{"bunny00", 2000, false}, {"armadillo", 2000, false}, {"refined_elephant", 2000, false},
+                                 {"bunny00", 5000, false}, {"stanford-bunny", 5000, true}};
 
   std::cout << "\n== (b) quality at equal vertex count against CGAL " << CGAL_VERSION_STR << " ==  (time: median of "
             << repeats << " runs of the final run, 1 when it takes over 5 s; ours with " << threads << " threads, CGAL one thread;"
@@ -366,7 +369,21 @@ void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned 
     Mesh input;
     smgd_bench::Table table({"method", "vertices", "Qmin", "Qavg", "min angle", "% < 30 deg", "edge CV",
                              "% valence 6", "Hausdorff % diag", "time", "time incl. tuning", "topology", "notes"});
-    if(!load(row.mesh, 0, input)) {
+    bool loaded = false;
+    if(row.repair) {
+      try {
+        smgd_cli::Read_policy policy;
+        policy.repair = true;
+        std::vector<std::vector<std::size_t> > polygons;
+        smgd_cli::read_triangle_mesh(smgd_support::find_mesh(row.mesh), input, polygons, policy);
+        loaded = true;
+      } catch(const std::exception& e) {
+        std::cerr << e.what() << "\n";
+      }
+    } else {
+      loaded = load(row.mesh, 0, input);
+    }
+    if(!loaded) {
       std::cout << "\n" << label << ": skipped: mesh not available (message above)\n";
       continue;
     }

@@ -279,12 +279,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     put(vpm, v, old);
     return worst;
   };
-  auto worst_score = [&](vertex_descriptor v, const Point& p) {
-    double worst = std::numeric_limits<double>::infinity();
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
-      worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
-    return worst;
-  };
+  auto worst_score = [&](vertex_descriptor v, const Point& p) { return worst_star_score<Kernel>(out, vpm, v, p); };
 
   std::vector<std::pair<vertex_descriptor, Point> > moved;   // vertex, position before
   for(int round = 0; round < rounds; ++round) {

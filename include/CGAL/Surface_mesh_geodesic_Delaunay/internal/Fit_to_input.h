@@ -169,12 +169,7 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
   }
 
   // ---- the moves, in vertex order, each guarded with the current positions of its star
-  auto worst_score = [&](vertex_descriptor v, const Point& p) {
-    double worst = std::numeric_limits<double>::infinity();
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
-      worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
-    return worst;
-  };
+  auto worst_score = [&](vertex_descriptor v, const Point& p) { return worst_star_score<Kernel>(out, vpm, v, p); };
   std::vector<std::pair<vertex_descriptor, Point> > moved;   // vertex, old position
   for(vertex_descriptor v : vertices(out)) {
     const double den = get(denominator, v);

@@ -94,6 +94,17 @@ double target_score(const typename Kernel::Point_3& a, const typename Kernel::Po
 
 // the faces of `out` that intersect another face (PMP::self_intersections), both faces of every
 // intersecting pair, in the order of the pairs
+// the worst target_score() of the triangles around the vertex v of `out` with v at p
+template <class Kernel, class PolygonMesh, class OutputVpm>
+double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
+                        typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const typename Kernel::Point_3& p)
+{
+  double worst = std::numeric_limits<double>::infinity();
+  for(auto h : CGAL::halfedges_around_target(v, out))
+    worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
+  return worst;
+}
+
 template <class Kernel, class PolygonMesh, class OutputVpm>
 std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>
 faces_that_intersect(const PolygonMesh& out, const OutputVpm& vpm)
