@@ -92,8 +92,6 @@ double target_score(const typename Kernel::Point_3& a, const typename Kernel::Po
   return (std::min)(triangle_quality<Kernel>(a, b, c) / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
 }
 
-// the faces of `out` that intersect another face (PMP::self_intersections), both faces of every
-// intersecting pair, in the order of the pairs
 // the worst target_score() of the triangles around the vertex v of `out` with v at p
 template <class Kernel, class PolygonMesh, class OutputVpm>
 double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
@@ -105,6 +103,8 @@ double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
   return worst;
 }
 
+// the faces of `out` that intersect another face (PMP::self_intersections), both faces of every
+// intersecting pair, in the order of the pairs
 template <class Kernel, class PolygonMesh, class OutputVpm>
 std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>
 faces_that_intersect(const PolygonMesh& out, const OutputVpm& vpm)
