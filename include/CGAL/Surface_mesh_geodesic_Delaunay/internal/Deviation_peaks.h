@@ -192,16 +192,14 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   auto measure_out = [&](std::size_t k, double threshold) {
     Point a, b, c;
     corners(face_list[k], a, b, c);
-    double e = 0;
     for(int j = 0; j < S; ++j) {
       const std::size_t i = S * k + j;
       const Point q = sample(a, b, c, j);
       sample_distance[i] = distance_bound(q, sample_foot[i]);
       sample_exact[i] = 0;
       if(sample_distance[i] >= threshold) { sample_distance[i] = distance_from(q, sample_foot[i]); sample_exact[i] = 1; }
-      e = (std::max)(e, sample_distance[i]);
     }
-    face_out[k] = e;
+    face_out[k] = *std::max_element(sample_distance.begin() + S * k, sample_distance.begin() + S * (k + 1));
   };
   auto measure_sample_exactly = [&](std::size_t i) {
     const std::size_t k = i / S;
@@ -209,9 +207,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     corners(face_list[k], a, b, c);
     sample_distance[i] = distance_from(sample(a, b, c, int(i % S)), sample_foot[i]);
     sample_exact[i] = 1;
-    double e = 0;
-    for(int j = 0; j < S; ++j) e = (std::max)(e, sample_distance[S * k + j]);
-    face_out[k] = e;
+    face_out[k] = *std::max_element(sample_distance.begin() + S * k, sample_distance.begin() + S * (k + 1));
   };
   for_each_index(nf, [&](std::size_t k) {
     const halfedge_descriptor h = halfedge(face_list[k], out);
@@ -231,6 +227,18 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   std::vector<int> star_corner;               // the vertex's corner in each
   std::vector<std::size_t> star_points;       // input points matched to them
   std::vector<std::pair<double, std::size_t> > bounded;
+  // the squared distance from input point i to the star with its current positions, and the
+  // face number of the nearest star face
+  auto to_star = [&](std::size_t i, std::size_t& nearest_face) {
+    const double q[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+    double nearest = std::numeric_limits<double>::infinity(), fa[3], fb[3], fc[3], w[3];
+    for(std::size_t k : star) {
+      face_corners(out, vpm, face_list[k], fa, fb, fc);
+      const double d = closest_point_in_triangle(q, fa, fb, fc, w);
+      if(d < nearest) { nearest = d; nearest_face = k; }
+    }
+    return nearest;
+  };
   auto star_error = [&](std::size_t kv, const Point& p, double bound) {
     const vertex_descriptor v = vertex_list[kv];
     const Point old = get(vpm, v);
@@ -250,7 +258,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     };
     std::make_heap(bounded.begin(), bounded.end(), below);
     put(vpm, v, p);
-    double worst = 0, fa[3], fb[3], fc[3], w[3];
+    double worst = 0;
     for(auto end = bounded.end(); end != bounded.begin(); --end) {
       std::pop_heap(bounded.begin(), end, below);
       const std::pair<double, std::size_t>& b = *(end - 1);
@@ -263,14 +271,8 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
         Foot foot = sample_foot[S * k + j];
         if(distance_bound(q, foot) > worst) worst = (std::max)(worst, distance_from(q, foot));
       } else if(b.second < samples + star_points.size()) {
-        const Point& x = points[star_points[b.second - samples]];
-        const double q[3] = {CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())};
-        double nearest = std::numeric_limits<double>::infinity();
-        for(std::size_t k : star) {
-          face_corners(out, vpm, face_list[k], fa, fb, fc);
-          nearest = (std::min)(nearest, closest_point_in_triangle(q, fa, fb, fc, w));
-        }
-        worst = (std::max)(worst, std::sqrt(nearest));
+        std::size_t nearest_face;
+        worst = (std::max)(worst, std::sqrt(to_star(star_points[b.second - samples], nearest_face)));
       } else {
         Foot foot = vertex_foot[kv];
         if(distance_bound(p, foot) > worst) worst = (std::max)(worst, distance_from(p, foot));
@@ -356,17 +358,10 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
       moved.emplace_back(v, old);
       ++moves;
       // the star's points to their nearest star face, then the star's distances again
-      double fa[3], fb[3], fc[3], w[3];
       for(std::size_t i : star_points) {
-        const double q[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
-        double nearest = infinity;
-        std::size_t nearest_face = get(face_number, matched[i]);
-        for(std::size_t k : star) {
-          face_corners(out, vpm, face_list[k], fa, fb, fc);
-          const double d = closest_point_in_triangle(q, fa, fb, fc, w);
-          if(d < nearest) { nearest = d; nearest_face = k; }
-        }
         const std::size_t was = get(face_number, matched[i]);
+        std::size_t nearest_face = was;
+        const double nearest = to_star(i, nearest_face);
         if(nearest_face != was) {
           std::vector<std::size_t>& list = on_face[was];
           list.erase(std::find(list.begin(), list.end(), i));
