@@ -63,6 +63,16 @@ const Mesh& cached_mesh(const std::string& name)
 
 using smgd_support::component_topology;
 
+// the distance from p to the nearest border edge of m
+double distance_to_the_border(const Mesh& m, const Point& p)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  for(auto h : halfedges(m))
+    if(is_border(h, m))
+      nearest = (std::min)(nearest, CGAL::squared_distance(p, K::Segment_3(m.point(source(h, m)), m.point(target(h, m)))));
+  return std::sqrt(nearest);
+}
+
 struct Topology_case { std::string mesh; std::size_t vertices; };
 
 class Simplified : public ::testing::TestWithParam<Topology_case> {};
@@ -89,15 +99,18 @@ TEST_P(Simplified, keeps_the_topology_and_the_vertex_count)
     EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
   }
   // border loops are kept by samples on the border: every output border vertex comes from an
-  // input border vertex (and stays at its position).  Samples inserted by the repair are
-  // farthest vertices of failing cells, which may lie off the border.
+  // input border vertex and lies on the input's border (it may slide along it; within 1e-12
+  // of the diagonal: the slide interpolates an input border edge in double precision).
+  // Samples inserted by the repair are farthest vertices of failing cells, which may lie off
+  // the border.
+  const double diagonal = smgd_bench::bounding_box_diagonal(m);
   for(auto h : halfedges(out)) {
     if(r.samples_added_by_repair > 0) break;
     if(!is_border(h, out)) continue;
     const vertex_descriptor v = target(h, out);
     ASSERT_TRUE(to_input.count(v));
     EXPECT_TRUE(CGAL::is_border(to_input[v], m));
-    EXPECT_EQ(out.point(v), m.point(to_input[v]));
+    EXPECT_LE(distance_to_the_border(m, out.point(v)), 1e-12 * diagonal);
   }
   // the history has one entry per iteration, and ends no worse than it started
   ASSERT_EQ(r.max_relative_deviation.size(), r.iterations + 1);
@@ -722,6 +735,34 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
                            CGAL::square(box.zmax() - box.zmin());
   SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
+}
+
+// the output's border vertices slide along the input's border loops for the triangles against
+// the border: measured on mech-holes-shark -> 400, with them held on the input border
+// vertices (before the slides) the smallest angle was 18.5 degrees and Qmin 0.359, with the
+// slides 29.3 degrees and 0.531; the border vertices stay on the input's border, and the
+// border loops stay
+TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
+{
+  const Mesh& m = cached_mesh("mech-holes-shark");
+  Mesh out;
+  const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(400));
+  ASSERT_TRUE(r.valid);
+  EXPECT_GT(r.border_slides, 0u);
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
+  EXPECT_GE(q.min_angle_degrees, 25.);
+  EXPECT_GE(q.q_min, 0.45);
+  const double diagonal = smgd_bench::bounding_box_diagonal(m);
+  std::size_t off_their_input_vertex = 0;
+  for(auto v : vertices(out)) {
+    if(!CGAL::is_border(v, out)) continue;
+    EXPECT_LE(distance_to_the_border(m, out.point(v)), 1e-12 * diagonal);
+    bool at_a_vertex = false;
+    for(auto w : vertices(m)) at_a_vertex = at_a_vertex || m.point(w) == out.point(v);
+    if(!at_a_vertex) ++off_their_input_vertex;
+  }
+  EXPECT_GT(off_their_input_vertex, 0u);
 }
 
 // internal::closest_point_in_triangle() against CGAL's point-triangle distance, on random points

@@ -80,6 +80,9 @@ struct Isotropic_simplification_result
   std::size_t reused_propagations = 0;
   /// the number of edge flips of the output optimisation (`number_of_relaxation_steps`)
   std::size_t flips = 0;
+  /// the number of moves of output border vertices along the input's border loops, for the
+  /// shape of the triangles at the border (`number_of_relaxation_steps`)
+  std::size_t border_slides = 0;
   /// the number of output vertices moved off the input surface along their normals by the fit
   /// to the input (`fit_to_input`)
   std::size_t fitted_vertices = 0;

@@ -19,6 +19,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/parameters.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Border_tracks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Edge_farthest_point_sampling.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Deviation_peaks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Fit_to_input.h>
@@ -657,11 +658,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
 
   const auto t_extract = std::chrono::steady_clock::now();
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor out_vertex;
-  // (output vertex, input vertex of its sample), for the fit to the input; a map the caller
-  // passed in `np_out` is written from them
+  // (output vertex, input vertex of its sample), for the border's tracks and the fit to the
+  // input; a map the caller passed in `np_out` is written from them
   std::vector<std::pair<out_vertex, vertex_descriptor> > origins;
   const bool fitting = fit && relaxation_steps > 0;
-  if(fitting) {
+  if(relaxation_steps > 0) {
     dt.extract(tm_out, np_out.vertex_to_vertex_map(internal::Origin_recorder<out_vertex, vertex_descriptor>{&origins}));
     if constexpr(!CGAL::parameters::is_default_parameter<CGAL_NP_CLASS_2, CGAL::internal_np::vertex_to_vertex_map_t>::value) {
       auto user_map = get_parameter(np_out, CGAL::internal_np::vertex_to_vertex_map);
@@ -678,6 +679,28 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
                                        get_property_map(CGAL::vertex_point, tm_out));
     if(!relaxation) build_relaxation();
     const Relaxation& r = *relaxation;
+    // the output's border vertices on the input's border loops, which they may slide along
+    internal::Border_tracks<Gt, PolygonMesh> tracks;
+    {
+      std::vector<double> loop_lengths;
+      const auto loops = internal::border_loops(tm_in, vim, vpm, gt, loop_lengths);
+      const std::size_t none = std::numeric_limits<std::size_t>::max(), pinched = none - 1;
+      std::vector<std::pair<std::size_t, std::size_t> > place_of(nv, {none, 0});
+      for(std::size_t l = 0; l < loops.size(); ++l) {
+        std::vector<typename Gt::Point_3> points;
+        for(std::size_t k = 0; k < loops[l].size(); ++k) {
+          const std::size_t i = loops[l][k];
+          points.push_back(get(vpm, vertex_of[i]));
+          place_of[i] = place_of[i].first == none ? std::make_pair(l, k) : std::make_pair(pinched, k);
+        }
+        tracks.add_loop(points);
+      }
+      for(const auto& o : origins) {
+        if(!CGAL::is_border(o.first, tm_out)) continue;
+        const auto& p = place_of[std::size_t(get(vim, o.second))];
+        if(p.first < pinched) tracks.attach(o.first, p.first, p.second);
+      }
+    }
     auto squared_distance_to_input = [&r](const typename Gt::Point_3& p) {
       return r.squared_distance_to_input(p);
     };
@@ -702,7 +725,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     const double degree = std::acos(-1.) / 180;
     keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 35 * degree, 0.5 * degree, &flipped));
     // (8 passes at most, each only after one that moved: with 4, three triangles of armadillo ->
-    // 2,000 seed 2 were still climbing at Q 0.58, and Qmin stayed at 0.62-0.64 on three others)
+    // 2,000 seed 2 were still climbing at Q 0.58, and Qmin stayed at 0.62-0.64 on three others);
+    // first the border vertices along the input's border (see
+    // internal::raise_worst_border_triangles(): mech-holes-shark -> 400, smallest angle 18.5 ->
+    // 29.3 degrees, stanford-bunny -> 5,000 10.0 -> 21.3), then the interior ones
+    result.border_slides = internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.25);
     r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
@@ -729,7 +756,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
       result.fitted_vertices = internal::fit_to_input(tm_out, out_vpm, Gt(), points, start, threads, 0.7, 0.25, 1.1);
       // then the largest distances left, at rims and tips, lowered by local moves (see
       // internal::lower_deviation_peaks())
-      result.peak_moves = internal::lower_deviation_peaks(tm_out, out_vpm, Gt(), points, start, r, threads, 0.8, 4, 1.1, 0.25);
+      result.peak_moves = internal::lower_deviation_peaks(tm_out, out_vpm, Gt(), points, start, r, tracks, threads, 0.8, 4, 1.1, 0.25);
     }
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);

@@ -11,6 +11,7 @@
 #ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_DEVIATION_PEAKS_H
 #define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_DEVIATION_PEAKS_H
 
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Border_tracks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Closest_point_in_triangle.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Fit_to_input.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
@@ -65,10 +66,12 @@ namespace internal {
  * under what is compared: under the round's threshold for a face, under the star's largest
  * distance so far in a search.  There, too, a distance moves by at most as much as what moves
  * (a sample point; the star, for a matched input point), which bounds it from its value at the
- * start.  Border vertices stay on the input's border vertices (the border loops are kept by
- * samples that stay there): on scans with holes the largest distances are then left at the
- * holes' jagged borders, which the output's border edges cut across (stanford-bunny, 5 holes,
- * -> 5,000: 0.470 %; 0.310 % in a trial that moved them in 3D as well, off the border).  The
+ * start.  Border vertices slide along their tracks (`tracks`, see Border_tracks), both ways,
+ * so they stay on the input's border and the border loops keep their samples: on
+ * stanford-bunny (5 holes) -> 5,000 the Hausdorff distance went from 0.470 % to 0.433 % (a
+ * trial that moved them in 3D, off the border, reached 0.310 %).  What is left there is a
+ * border edge cutting across a notch of a hole's border, where the input's border edges are
+ * as long as the output's: no place of its ends on the border lowers it.  The
  * measures at the start run on `threads` threads, the rounds in order: the result does not
  * depend on the number of threads.  Returns the number of moves kept.
  *
@@ -83,7 +86,8 @@ template <class PolygonMesh, class OutputVpm, class Kernel, class Input>
 std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
                                   const std::vector<typename Kernel::Point_3>& points,
                                   const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& start,
-                                  const Input& input, unsigned threads, double share = 0.8, int rounds = 4,
+                                  const Input& input, Border_tracks<Kernel, PolygonMesh>& tracks, unsigned threads,
+                                  double share = 0.8, int rounds = 4,
                                   double floor = 1.1, double clamp = 0.25)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
@@ -147,9 +151,9 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   // ---- the vertices' distances to the input (search tree), the input face near each
   std::vector<Foot> vertex_foot(nv);
   std::vector<double> vertex_error(nv, 0.);
-  std::vector<char> movable(nv, 0);
+  std::vector<char> movable(nv, 0);   // (border vertices: while on a track, see below)
   for(std::size_t k = 0; k < nv; ++k)
-    movable[k] = halfedge(vertex_list[k], out) != null_halfedge && !CGAL::is_border(vertex_list[k], out);
+    movable[k] = halfedge(vertex_list[k], out) != null_halfedge;
   // f(i) for i in [0, n), on `threads` threads (each i writes only its own entries)
   auto for_each_index = [threads](std::size_t n, const auto& f) {
     const long long nn = static_cast<long long>(n);
@@ -284,6 +288,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   auto worst_score = [&](vertex_descriptor v, const Point& p) { return worst_star_score<Kernel>(out, vpm, v, p); };
 
   std::vector<std::pair<vertex_descriptor, Point> > moved;   // vertex, position before
+  std::vector<double> places;                                // a border vertex's place on its track before
   for(int round = 0; round < rounds; ++round) {
     // the threshold, once the samples that reach it are measured exactly
     double threshold = 0;
@@ -304,7 +309,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
       if(!movable[k]) continue;
       double e = vertex_error[k];
       for(halfedge_descriptor h : CGAL::halfedges_around_target(vertex_list[k], out))
-        e = (std::max)(e, face_error(get(face_number, face(h, out))));
+        if(!CGAL::is_border(h, out)) e = (std::max)(e, face_error(get(face_number, face(h, out))));
       if(e >= threshold) todo.emplace_back(e, k);
     }
     std::sort(todo.begin(), todo.end(), [](const std::pair<double, std::size_t>& x, const std::pair<double, std::size_t>& y) {
@@ -314,7 +319,12 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     for(const auto& t : todo) {
       const vertex_descriptor v = vertex_list[t.second];
       star.clear(); star_corner.clear(); star_points.clear();
+      // a border vertex slides along its track (on the input's border, between its neighbours)
+      double back = 0, forward = 0;
+      const bool on_border = bool(CGAL::is_border(v, out));
+      if(on_border && !tracks.range(out, v, back, forward)) continue;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        if(CGAL::is_border(h, out)) continue;
         const face_descriptor f = face(h, out);
         const std::size_t k = get(face_number, f);
         star.push_back(k);
@@ -332,30 +342,35 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
       auto acceptable = [&](const Point& p) {
         if(CGAL::to_double(CGAL::squared_distance(p, old)) > CGAL::square(clamp * frame.mean_edge)) return false;
         for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+          if(CGAL::is_border(h, out)) continue;
           const Point& a = get(vpm, source(h, out));
           const Point& b = get(vpm, target(next(h, out), out));
           if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return false;
         }
         return worst_score(v, p) >= (std::min)(before, floor);
       };
+      // in 3D (the normal, two tangents), or for a border vertex both ways along its track
       const Vector direction[6] = {frame.normal, -frame.normal, frame.t1, -frame.t1, frame.t2, -frame.t2};
       Point best = old;
-      double best_error = e0, step = 0.5 * e0;
+      double best_offset = 0, best_error = e0, step = 0.5 * e0;
       for(int iteration = 0; iteration < 16 && step > 0.05 * e0 && best_error >= threshold; ++iteration) {
         Point round_best = best;
-        double round_error = best_error;
-        for(const Vector& d : direction) {
-          const Point p = best + step * d;
+        double round_offset = best_offset, round_error = best_error;
+        for(int d = 0; d < (on_border ? 2 : 6); ++d) {
+          const double offset = best_offset + (d == 0 ? step : -step);
+          if(on_border && !(offset > -back && offset < forward)) continue;
+          const Point p = on_border ? tracks.position(v, offset) : best + step * direction[d];
           if(!acceptable(p)) continue;
           const double e = star_error(t.second, p, round_error);
-          if(e < round_error * (1 - 1e-9)) { round_error = e; round_best = p; }   // (a margin: the same choice at any scale)
+          if(e < round_error * (1 - 1e-9)) { round_error = e; round_best = p; round_offset = offset; }   // (a margin: the same choice at any scale)
         }
-        if(round_error < best_error * (1 - 1e-3)) { best = round_best; best_error = round_error; }
+        if(round_error < best_error * (1 - 1e-3)) { best = round_best; best_offset = round_offset; best_error = round_error; }
         else step *= 0.5;
       }
       if(best == old) continue;
       put(vpm, v, best);
       moved.emplace_back(v, old);
+      places.push_back(on_border ? tracks.slide(v, best_offset) : std::numeric_limits<double>::quiet_NaN());
       ++moves;
       // the star's points to their nearest star face, then the star's distances again
       for(std::size_t i : star_points) {
@@ -375,7 +390,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     }
     if(moves == 0) break;
   }
-  return moved.size() - undo_intersecting_moves<Kernel>(out, vpm, moved);
+  return moved.size() - undo_intersecting_slides<Kernel>(out, vpm, tracks, moved, places);
 }
 
 } // namespace internal

@@ -99,7 +99,7 @@ double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
 {
   double worst = std::numeric_limits<double>::infinity();
   for(auto h : CGAL::halfedges_around_target(v, out))
-    worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
+    if(!CGAL::is_border(h, out)) worst = (std::min)(worst, target_score<Kernel>(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out))));
   return worst;
 }
 
@@ -140,7 +140,7 @@ bool star_frame(const PolygonMesh& out, const OutputVpm& vpm_out,
   for(auto h : CGAL::halfedges_around_target(v, out)) {
     const Point& a = get(vpm_out, source(h, out));
     const Point& b = get(vpm_out, target(next(h, out), out));
-    normal = normal + cross(Vector(a, old), Vector(a, b));
+    if(!CGAL::is_border(h, out)) normal = normal + cross(Vector(a, old), Vector(a, b));   // (no face: the border)
     edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
     ++degree;
   }

@@ -1,0 +1,243 @@
+// Copyright (c) 2026 The Surface_mesh_geodesic_Delaunay project contributors.
+// All rights reserved.
+//
+// This file is part of Surface_mesh_geodesic_Delaunay, a CGAL-style third-party package
+// built on CGAL; it is not part of CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Surface_mesh_geodesic_Delaunay developers
+
+#ifndef CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_BORDER_TRACKS_H
+#define CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_BORDER_TRACKS_H
+
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Fit_to_input.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Projected_relaxation.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <limits>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_geodesic_Delaunay {
+namespace internal {
+
+/*
+ * The input's border loops as tracks the output's border vertices slide along.  The output's
+ * border vertices come from samples on input border vertices, one border loop of the output per
+ * loop of the input; a vertex that moves along its loop's polyline (by arc length) stays on the
+ * input's border, so the loops keep their samples, and it stays strictly between its two
+ * border neighbours (at most half way to each), so the loop keeps its order.  A vertex is on a
+ * track when it was attached there and both its border neighbours were attached to the same
+ * loop; the others (a repair's sample off the border, a pinched vertex) do not slide.
+ */
+template <class Kernel, class PolygonMesh>
+class Border_tracks
+{
+  typedef typename Kernel::Point_3 Point;
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+
+  struct Loop { std::vector<Point> points; std::vector<double> arc; };   // arc[i]: length up to point i; arc.back(): the loop's
+  struct Place { std::size_t loop; double s; };
+
+public:
+  // a loop of the input's border, its points in order
+  void add_loop(const std::vector<Point>& points)
+  {
+    Loop l;
+    l.points = points;
+    l.arc.assign(points.size() + 1, 0.);
+    for(std::size_t i = 0; i < points.size(); ++i)
+      l.arc[i + 1] = l.arc[i] + std::sqrt(CGAL::to_double(CGAL::squared_distance(points[i], points[(i + 1) % points.size()])));
+    m_loops.push_back(std::move(l));
+  }
+
+  std::size_t number_of_loops() const { return m_loops.size(); }
+
+  // v of the output sits at point `index` of loop `loop`
+  void attach(vertex_descriptor v, std::size_t loop, std::size_t index) { m_place[v] = Place{loop, m_loops[loop].arc[index]}; }
+
+  // whether v can slide, and by how much (arc length) back and forward: half the way to its
+  // border neighbours along the loop
+  bool range(const PolygonMesh& out, vertex_descriptor v, double& back, double& forward) const
+  {
+    const auto it = m_place.find(v);
+    if(it == m_place.end()) return false;
+    vertex_descriptor neighbour[2];
+    int found = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+      if(CGAL::is_border(h, out) || CGAL::is_border(opposite(h, out), out)) {
+        if(found == 2) return false;   // a pinched vertex
+        neighbour[found++] = source(h, out);
+      }
+    }
+    if(found != 2) return false;
+    const Loop& l = m_loops[it->second.loop];
+    const double length = l.arc.back();
+    double ahead[2];
+    for(int k = 0; k < 2; ++k) {
+      const auto n = m_place.find(neighbour[k]);
+      if(n == m_place.end() || n->second.loop != it->second.loop) return false;
+      ahead[k] = wrap(n->second.s - it->second.s, length);
+    }
+    // going forward from v the next border vertex comes first, the previous one last
+    const double next = (std::min)(ahead[0], ahead[1]), previous = (std::max)(ahead[0], ahead[1]);
+    if(!(next > 0) || !(previous < length)) return false;
+    forward = 0.5 * next;
+    back = 0.5 * (length - previous);
+    return true;
+  }
+
+  // the point of v's loop `offset` (arc length) from v's place
+  Point position(vertex_descriptor v, double offset) const
+  {
+    const Place& p = m_place.find(v)->second;
+    const Loop& l = m_loops[p.loop];
+    const double s = wrap(p.s + offset, l.arc.back());
+    const std::size_t i = std::min<std::size_t>(std::size_t(std::upper_bound(l.arc.begin(), l.arc.end(), s) - l.arc.begin()), l.arc.size() - 1) - 1;
+    const double span = l.arc[i + 1] - l.arc[i];
+    const double t = span > 0 ? (std::min)(1., (s - l.arc[i]) / span) : 0.;
+    const Point& a = l.points[i];
+    const Point& b = l.points[(i + 1) % l.points.size()];
+    if(t == 0) return a;
+    return Point(CGAL::to_double(a.x()) + t * (CGAL::to_double(b.x()) - CGAL::to_double(a.x())),
+                 CGAL::to_double(a.y()) + t * (CGAL::to_double(b.y()) - CGAL::to_double(a.y())),
+                 CGAL::to_double(a.z()) + t * (CGAL::to_double(b.z()) - CGAL::to_double(a.z())));
+  }
+
+  // v's place moved by `offset`; its place before
+  double slide(vertex_descriptor v, double offset)
+  {
+    Place& p = m_place.find(v)->second;
+    const double before = p.s;
+    p.s = wrap(p.s + offset, m_loops[p.loop].arc.back());
+    return before;
+  }
+  void set_place(vertex_descriptor v, double s) { m_place.find(v)->second.s = s; }
+
+private:
+  static double wrap(double s, double length)
+  {
+    if(!(length > 0)) return 0;
+    s = std::fmod(s, length);
+    return s < 0 ? s + length : s;
+  }
+
+  std::vector<Loop> m_loops;
+  std::map<vertex_descriptor, Place> m_place;
+};
+
+/*
+ * Moves that made the output cut through itself go back (undo_intersecting_moves()), and so do
+ * the places of the border vertices among them: `places` holds, for every entry of `moved`, the
+ * place on its track before (or a NaN for a vertex off the tracks).  Returns the number undone.
+ */
+template <class Kernel, class PolygonMesh, class OutputVpm>
+std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Border_tracks<Kernel, PolygonMesh>& tracks,
+                                     std::vector<std::pair<typename boost::graph_traits<PolygonMesh>::vertex_descriptor,
+                                                           typename Kernel::Point_3> >& moved,
+                                     const std::vector<double>& places)
+{
+  const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> who = [&moved]() {
+    std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> w;
+    for(const auto& m : moved) w.push_back(m.first);
+    return w;
+  }();
+  const std::size_t undone = undo_intersecting_moves<Kernel>(out, vpm, moved);
+  for(std::size_t i = moved.size(); i-- > 0;)
+    if(moved[i].first == boost::graph_traits<PolygonMesh>::null_vertex() && !std::isnan(places[i])) tracks.set_place(who[i], places[i]);
+  return undone;
+}
+
+/*
+ * The worst triangles at the border: every output border vertex on a track, of a triangle whose
+ * `target_score()` is under `threshold`, slides along its input border loop to where the
+ * smallest `target_score()` of its triangles is largest (the border vertices stay where they
+ * were placed otherwise, on input border vertices: on scans with jagged holes the triangles
+ * against the border were left at Q 0.2-0.5).  A search along the track: both ways, from a
+ * fifth of the mean incident edge, the step halved when neither gains.  A place is refused when
+ * it turns a triangle of the star over, lies farther than `max_jump` mean incident edges along
+ * the track, or leaves the start (a point of the input's border) more than `fidelity` mean
+ * edges away from the new star.  `passes` sweeps in vertex order, each after one that moved;
+ * then the moves that made the output intersect itself go back.  Sequential and deterministic.
+ * Returns the number of moves kept.
+ */
+template <class Kernel, class PolygonMesh, class OutputVpm>
+std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm, Border_tracks<Kernel, PolygonMesh>& tracks,
+                                         double threshold, std::size_t passes, double fidelity, double max_jump)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename Kernel::Point_3 Point;
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  std::vector<std::pair<vertex_descriptor, Point> > moved;
+  std::vector<double> places;
+  for(std::size_t pass = 0; pass < passes; ++pass) {
+    std::size_t moved_this_pass = 0;
+    for(vertex_descriptor v : vertices(out)) {
+      double back = 0, forward = 0;
+      if(!CGAL::is_border(v, out) || !tracks.range(out, v, back, forward)) continue;
+      const Point old = get(vpm, v);
+      if(!(worst_star_score<Kernel>(out, vpm, v, old) < threshold)) continue;
+      double edge_sum = 0;
+      std::size_t degree = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(h, out)), old)));
+        ++degree;
+      }
+      if(degree == 0) continue;
+      const double mean_edge = edge_sum / double(degree);
+      const double reach = max_jump * mean_edge;
+      // the smallest score of the star with v at the place `offset` from its own, or -1 when refused
+      auto score = [&](double offset) -> double {
+        if(!(offset > -back && offset < forward) || std::abs(offset) > reach) return -1;
+        const Point p = tracks.position(v, offset);
+        double smallest = std::numeric_limits<double>::infinity(), gap = std::numeric_limits<double>::infinity();
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+          if(CGAL::is_border(h, out)) continue;
+          const Point& a = get(vpm, source(h, out));
+          const Point& b = get(vpm, target(next(h, out), out));
+          if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return -1;
+          smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
+          gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
+        }
+        if(gap > CGAL::square(fidelity * mean_edge)) return -1;
+        return smallest;
+      };
+      const double start = score(0);
+      double best = 0, best_score = start, step = 0.2 * mean_edge;
+      for(int it = 0; it < 24 && step > 0.005 * mean_edge; ++it) {
+        double trial = best, trial_score = best_score;
+        for(double d : {step, -step}) {
+          const double s = score(best + d);
+          if(s > trial_score) { trial_score = s; trial = best + d; }
+        }
+        if(trial_score > best_score) { best_score = trial_score; best = trial; }
+        else step *= 0.5;
+      }
+      if(!(best_score > start + 1e-4)) continue;
+      moved.emplace_back(v, old);
+      places.push_back(tracks.slide(v, best));
+      put(vpm, v, tracks.position(v, 0));
+      ++moved_this_pass;
+    }
+    if(moved_this_pass == 0) break;
+  }
+  return moved.size() - undo_intersecting_slides<Kernel>(out, vpm, tracks, moved, places);
+}
+
+} // namespace internal
+} // namespace Surface_mesh_geodesic_Delaunay
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_GEODESIC_DELAUNAY_INTERNAL_BORDER_TRACKS_H
