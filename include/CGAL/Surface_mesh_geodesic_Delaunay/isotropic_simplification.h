@@ -254,7 +254,7 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       triangles and projected onto the input; after the rounds (when there is at least one),
  *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
- *       triangles are best, and a sweep of local searches for the mean shape and even edge
+ *       triangles are best (border vertices along the input's border), and a sweep of local searches for the mean shape and even edge
  *       lengths (the topology and the vertex count stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
@@ -264,8 +264,9 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       0), whether the interior output vertices move off the input surface along their normals
  *       by a least-squares offset to the input's vertices, so that the output crosses the input
  *       instead of lying inside its curved parts, and then the vertices around the largest
- *       distances left between output and input (rims of thin parts, tips) move in 3D to where
- *       the largest distance around them is smallest, within the shape targets (together, the
+ *       distances left between output and input (rims of thin parts, tips) move in 3D (border
+ *       vertices along the input's border) to where the largest distance around them is
+ *       smallest, within the shape targets (together, the
  *       symmetric Hausdorff distance falls by 40-55 % on three of the benchmark's four meshes,
  *       11 % on the fourth); `false` keeps every output vertex on the input}
  *     \cgalParamType{`bool`}
