@@ -730,7 +730,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // first the border vertices along the input's border (see
     // internal::raise_worst_border_triangles(): mech-holes-shark -> 400, smallest angle 18.5 ->
     // 29.3 degrees, stanford-bunny -> 5,000 10.0 -> 21.3), then the interior ones
-    result.border_slides = internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.25);
+    result.border_slides = internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.2, 0.25);
     r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the

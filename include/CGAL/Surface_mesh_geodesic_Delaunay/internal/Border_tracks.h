@@ -70,31 +70,39 @@ public:
   // border neighbours along the loop
   bool range(const PolygonMesh& out, vertex_descriptor v, double& back, double& forward) const
   {
-    const auto it = m_place.find(v);
-    if(it == m_place.end()) return false;
-    vertex_descriptor neighbour[2];
-    int found = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-      if(CGAL::is_border(h, out) || CGAL::is_border(opposite(h, out), out)) {
-        if(found == 2) return false;   // a pinched vertex
-        neighbour[found++] = source(h, out);
-      }
-    }
-    if(found != 2) return false;
-    const Loop& l = m_loops[it->second.loop];
-    const double length = l.arc.back();
-    double ahead[2];
-    for(int k = 0; k < 2; ++k) {
-      const auto n = m_place.find(neighbour[k]);
-      if(n == m_place.end() || n->second.loop != it->second.loop) return false;
-      ahead[k] = wrap(n->second.s - it->second.s, length);
-    }
-    // going forward from v the next border vertex comes first, the previous one last
-    const double next = (std::min)(ahead[0], ahead[1]), previous = (std::max)(ahead[0], ahead[1]);
-    if(!(next > 0) || !(previous < length)) return false;
-    forward = 0.5 * next;
-    back = 0.5 * (length - previous);
+    const Place* here;
+    double behind, ahead;
+    if(!neighbour_places(out, v, here, behind, ahead)) return false;
+    forward = 0.5 * ahead;
+    back = 0.5 * behind;
     return true;
+  }
+
+  // how far the input's border strays from the output around v with v at p: the largest
+  // distance from the loop's points between v's border neighbours to the star of v (0 when v
+  // cannot slide)
+  template <class OutputVpm>
+  double border_error(const PolygonMesh& out, const OutputVpm& vpm, vertex_descriptor v, const Point& p) const
+  {
+    const Place* here;
+    double behind, ahead;
+    if(!neighbour_places(out, v, here, behind, ahead)) return 0;
+    std::vector<typename Kernel::Triangle_3> star;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
+      if(!CGAL::is_border(h, out)) star.emplace_back(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out)));
+    const Loop& l = m_loops[here->loop];
+    const double length = l.arc.back(), from = wrap(here->s - behind, length), span = behind + ahead;
+    const std::size_t n = l.points.size();
+    std::size_t i = std::size_t(std::upper_bound(l.arc.begin(), l.arc.end() - 1, from) - l.arc.begin()) % n;
+    double largest = 0;
+    for(std::size_t k = 0; k < n; ++k, i = (i + 1) % n) {
+      const double along = wrap(l.arc[i] - from, length);
+      if(!(along > 0) || !(along < span)) break;
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const auto& t : star) nearest = (std::min)(nearest, CGAL::to_double(CGAL::squared_distance(l.points[i], t)));
+      largest = (std::max)(largest, nearest);
+    }
+    return std::sqrt(largest);
   }
 
   // the point of v's loop `offset` (arc length) from v's place
@@ -102,16 +110,7 @@ public:
   {
     const Place& p = m_place.find(v)->second;
     const Loop& l = m_loops[p.loop];
-    const double s = wrap(p.s + offset, l.arc.back());
-    const std::size_t i = std::min<std::size_t>(std::size_t(std::upper_bound(l.arc.begin(), l.arc.end(), s) - l.arc.begin()), l.arc.size() - 1) - 1;
-    const double span = l.arc[i + 1] - l.arc[i];
-    const double t = span > 0 ? (std::min)(1., (s - l.arc[i]) / span) : 0.;
-    const Point& a = l.points[i];
-    const Point& b = l.points[(i + 1) % l.points.size()];
-    if(t == 0) return a;
-    return Point(CGAL::to_double(a.x()) + t * (CGAL::to_double(b.x()) - CGAL::to_double(a.x())),
-                 CGAL::to_double(a.y()) + t * (CGAL::to_double(b.y()) - CGAL::to_double(a.y())),
-                 CGAL::to_double(a.z()) + t * (CGAL::to_double(b.z()) - CGAL::to_double(a.z())));
+    return point_at(l, wrap(p.s + offset, l.arc.back()));
   }
 
   // v's place moved by `offset`; its place before
@@ -125,6 +124,50 @@ public:
   void set_place(vertex_descriptor v, double s) { m_place.find(v)->second.s = s; }
 
 private:
+  // v's place, and how far (arc length) its border neighbours are behind and ahead of it on
+  // its loop; false when v is not on a track (or its neighbours are not on its loop)
+  bool neighbour_places(const PolygonMesh& out, vertex_descriptor v, const Place*& here, double& behind, double& ahead) const
+  {
+    const auto it = m_place.find(v);
+    if(it == m_place.end()) return false;
+    vertex_descriptor neighbour[2];
+    int found = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+      if(CGAL::is_border(h, out) || CGAL::is_border(opposite(h, out), out)) {
+        if(found == 2) return false;   // a pinched vertex
+        neighbour[found++] = source(h, out);
+      }
+    }
+    if(found != 2) return false;
+    const double length = m_loops[it->second.loop].arc.back();
+    double forward_to[2];
+    for(int k = 0; k < 2; ++k) {
+      const auto n = m_place.find(neighbour[k]);
+      if(n == m_place.end() || n->second.loop != it->second.loop) return false;
+      forward_to[k] = wrap(n->second.s - it->second.s, length);
+    }
+    // going forward from v the next border vertex comes first, the previous one last
+    ahead = (std::min)(forward_to[0], forward_to[1]);
+    behind = length - (std::max)(forward_to[0], forward_to[1]);
+    if(!(ahead > 0) || !(behind > 0)) return false;
+    here = &it->second;
+    return true;
+  }
+
+  // the point of loop l at arc length s (in [0, length])
+  static Point point_at(const Loop& l, double s)
+  {
+    const std::size_t i = std::min<std::size_t>(std::size_t(std::upper_bound(l.arc.begin(), l.arc.end(), s) - l.arc.begin()), l.arc.size() - 1) - 1;
+    const double span = l.arc[i + 1] - l.arc[i];
+    const double t = span > 0 ? (std::min)(1., (s - l.arc[i]) / span) : 0.;
+    const Point& a = l.points[i];
+    const Point& b = l.points[(i + 1) % l.points.size()];
+    if(t == 0) return a;
+    return Point(CGAL::to_double(a.x()) + t * (CGAL::to_double(b.x()) - CGAL::to_double(a.x())),
+                 CGAL::to_double(a.y()) + t * (CGAL::to_double(b.y()) - CGAL::to_double(a.y())),
+                 CGAL::to_double(a.z()) + t * (CGAL::to_double(b.z()) - CGAL::to_double(a.z())));
+  }
+
   static double wrap(double s, double length)
   {
     if(!(length > 0)) return 0;
@@ -166,14 +209,22 @@ std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Bor
  * against the border were left at Q 0.2-0.5).  A search along the track: both ways, from a
  * fifth of the mean incident edge, the step halved when neither gains.  A place is refused when
  * it turns a triangle of the star over, lies farther than `max_jump` mean incident edges along
- * the track, or leaves the start (a point of the input's border) more than `fidelity` mean
- * edges away from the new star.  `passes` sweeps in vertex order, each after one that moved;
+ * the track, leaves the start (a point of the input's border) more than `fidelity` mean
+ * edges away from the new star, or takes the new star farther from the input's border
+ * between v's neighbours than the larger of `border_fidelity` mean edges and its start value
+ * (`border_error()`; measured, seed 1: without it lato270.ply -> 3,000 went from 0.935 % to
+ * 1.010 % of the diagonal in Hausdorff distance, an input border vertex left 1.18 -> 2.11
+ * units from the output; with 0.2, 0.565 %, Qmin 0.207 instead of 0.243, the other seven
+ * inputs with borders of benchmark/README's session 15 within 0.02 in Qmin and no higher in
+ * Hausdorff distance; with 0.05 Qmin fell on six of the eight, with 0.1 on four, and
+ * Laurana50k's Hausdorff distance rose from 0.486 % to 0.61 %).  `passes` sweeps in vertex order, each after one that moved;
  * then the moves that made the output intersect itself go back.  Sequential and deterministic.
  * Returns the number of moves kept.
  */
 template <class Kernel, class PolygonMesh, class OutputVpm>
 std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm, Border_tracks<Kernel, PolygonMesh>& tracks,
-                                         double threshold, std::size_t passes, double fidelity, double max_jump)
+                                         double threshold, std::size_t passes, double fidelity, double border_fidelity,
+                                         double max_jump)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -198,6 +249,7 @@ std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm,
       if(degree == 0) continue;
       const double mean_edge = edge_sum / double(degree);
       const double reach = max_jump * mean_edge;
+      const double border_allowed = (std::max)(tracks.border_error(out, vpm, v, old), border_fidelity * mean_edge);
       // the smallest score of the star with v at the place `offset` from its own, or -1 when refused
       auto score = [&](double offset) -> double {
         if(!(offset > -back && offset < forward) || std::abs(offset) > reach) return -1;
@@ -211,7 +263,7 @@ std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm,
           smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
           gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
         }
-        if(gap > CGAL::square(fidelity * mean_edge)) return -1;
+        if(gap > CGAL::square(fidelity * mean_edge) || tracks.border_error(out, vpm, v, p) > border_allowed) return -1;
         return smallest;
       };
       const double start = score(0);
