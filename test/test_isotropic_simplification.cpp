@@ -740,7 +740,7 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 // the output's border vertices slide along the input's border loops for the triangles against
 // the border: measured on mech-holes-shark -> 400, with them held on the input border
 // vertices (before the slides) the smallest angle was 18.5 degrees and Qmin 0.359, with the
-// slides 29.3 degrees and 0.531; the border vertices stay on the input's border, and the
+// slides 29.3 degrees and 0.511; the border vertices stay on the input's border, and the
 // border loops stay
 TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
 {
