@@ -73,6 +73,76 @@ double distance_to_the_border(const Mesh& m, const Point& p)
   return std::sqrt(nearest);
 }
 
+// how far a point interpolated on an edge of m may be off it: 1e-12 of the diagonal plus the
+// largest coordinate (the rounding of the interpolation grows with the coordinates)
+double border_tolerance(const Mesh& m)
+{
+  double largest = 0;
+  for(auto v : vertices(m))
+    for(int d = 0; d < 3; ++d) largest = (std::max)(largest, std::abs(m.point(v)[d]));
+  return 1e-12 * (smgd_bench::bounding_box_diagonal(m) + largest);
+}
+
+// the number of output border loops whose vertices do not go once round an input border loop
+// in its order, at distinct places (each vertex placed by arc length at its nearest input
+// border edge)
+std::size_t border_loops_out_of_order(const Mesh& m, const Mesh& out)
+{
+  struct Place { std::size_t loop; double s; };
+  std::vector<std::vector<Point> > loops;
+  std::vector<std::vector<double> > arcs;
+  std::set<Mesh::Halfedge_index> seen;
+  for(auto h0 : halfedges(m)) {
+    if(!is_border(h0, m) || seen.count(h0)) continue;
+    loops.emplace_back();
+    arcs.emplace_back(1, 0.);
+    auto h = h0;
+    do {
+      seen.insert(h);
+      loops.back().push_back(m.point(source(h, m)));
+      arcs.back().push_back(arcs.back().back() + std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m)))));
+      h = next(h, m);
+    } while(h != h0);
+  }
+  auto place_of = [&](const Point& p) {
+    Place best{0, 0};
+    double nearest = std::numeric_limits<double>::infinity();
+    for(std::size_t l = 0; l < loops.size(); ++l)
+      for(std::size_t i = 0; i < loops[l].size(); ++i) {
+        const Point& a = loops[l][i];
+        const Point& b = loops[l][(i + 1) % loops[l].size()];
+        const double d = CGAL::squared_distance(p, K::Segment_3(a, b));
+        if(d < nearest) {
+          nearest = d;
+          const double t = (std::max)(0., (std::min)(1., ((p - a) * (b - a)) / (b - a).squared_length()));
+          best = Place{l, arcs[l][i] + t * (arcs[l][i + 1] - arcs[l][i])};
+        }
+      }
+    return best;
+  };
+  std::size_t wrong = 0;
+  std::set<Mesh::Halfedge_index> done;
+  for(auto h0 : halfedges(out)) {
+    if(!is_border(h0, out) || done.count(h0)) continue;
+    std::vector<Place> cycle;
+    auto h = h0;
+    do { done.insert(h); cycle.push_back(place_of(out.point(source(h, out)))); h = next(h, out); } while(h != h0);
+    const double length = arcs[cycle[0].loop].back();
+    double turn = 0;
+    bool ok = true;
+    for(std::size_t i = 0; i < cycle.size(); ++i) {
+      const Place& a = cycle[i];
+      const Place& b = cycle[(i + 1) % cycle.size()];
+      double gap = std::fmod(b.s - a.s, length);
+      if(gap < 0) gap += length;
+      ok = ok && a.loop == cycle[0].loop && gap > 0;
+      turn += gap;
+    }
+    if(!ok || std::abs(turn - length) > 1e-9 * length) ++wrong;
+  }
+  return wrong;
+}
+
 struct Topology_case { std::string mesh; std::size_t vertices; };
 
 class Simplified : public ::testing::TestWithParam<Topology_case> {};
@@ -99,18 +169,20 @@ TEST_P(Simplified, keeps_the_topology_and_the_vertex_count)
     EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
   }
   // border loops are kept by samples on the border: every output border vertex comes from an
-  // input border vertex and lies on the input's border (it may slide along it; within 1e-12
-  // of the diagonal: the slide interpolates an input border edge in double precision).
-  // Samples inserted by the repair are farthest vertices of failing cells, which may lie off
-  // the border.
-  const double diagonal = smgd_bench::bounding_box_diagonal(m);
+  // input border vertex and lies on the input's border (it may slide along it: see
+  // border_tolerance()), and each output border loop goes once round an input border loop in
+  // its order.  Samples inserted by the repair are farthest vertices of failing cells, which
+  // may lie off the border.
+  if(r.samples_added_by_repair == 0) {
+    EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
+  }
   for(auto h : halfedges(out)) {
     if(r.samples_added_by_repair > 0) break;
     if(!is_border(h, out)) continue;
     const vertex_descriptor v = target(h, out);
     ASSERT_TRUE(to_input.count(v));
     EXPECT_TRUE(CGAL::is_border(to_input[v], m));
-    EXPECT_LE(distance_to_the_border(m, out.point(v)), 1e-12 * diagonal);
+    EXPECT_LE(distance_to_the_border(m, out.point(v)), border_tolerance(m));
   }
   // the history has one entry per iteration, and ends no worse than it started
   ASSERT_EQ(r.max_relative_deviation.size(), r.iterations + 1);
@@ -740,8 +812,8 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 // the output's border vertices slide along the input's border loops for the triangles against
 // the border: measured on mech-holes-shark -> 400, with them held on the input border
 // vertices (before the slides) the smallest angle was 18.5 degrees and Qmin 0.359, with the
-// slides 29.3 degrees and 0.511; the border vertices stay on the input's border, and the
-// border loops stay
+// slides 29.3 degrees and 0.511; the border vertices stay on the input's border, in its order,
+// the border loops stay, and the output does not intersect itself
 TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
 {
   const Mesh& m = cached_mesh("mech-holes-shark");
@@ -753,11 +825,12 @@ TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
   const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
   EXPECT_GE(q.min_angle_degrees, 25.);
   EXPECT_GE(q.q_min, 0.45);
-  const double diagonal = smgd_bench::bounding_box_diagonal(m);
+  EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
+  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
   std::size_t off_their_input_vertex = 0;
   for(auto v : vertices(out)) {
     if(!CGAL::is_border(v, out)) continue;
-    EXPECT_LE(distance_to_the_border(m, out.point(v)), 1e-12 * diagonal);
+    EXPECT_LE(distance_to_the_border(m, out.point(v)), border_tolerance(m));
     bool at_a_vertex = false;
     for(auto w : vertices(m)) at_a_vertex = at_a_vertex || m.point(w) == out.point(v);
     if(!at_a_vertex) ++off_their_input_vertex;

@@ -701,6 +701,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
         const auto& p = place_of[std::size_t(get(vim, o.second))];
         if(p.first < pinched) tracks.attach(o.first, p.first, p.second);
       }
+      tracks.finish(tm_out);
     }
     auto squared_distance_to_input = [&r](const typename Gt::Point_3& p) {
       return r.squared_distance_to_input(p);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -32,12 +33,14 @@ namespace internal {
 
 /*
  * The input's border loops as tracks the output's border vertices slide along.  The output's
- * border vertices come from samples on input border vertices, one border loop of the output per
- * loop of the input; a vertex that moves along its loop's polyline (by arc length) stays on the
- * input's border, so the loops keep their samples, and it stays strictly between its two
- * border neighbours (at most half way to each), so the loop keeps its order.  A vertex is on a
- * track when it was attached there and both its border neighbours were attached to the same
- * loop; the others (a repair's sample off the border, a pinched vertex) do not slide.
+ * border vertices come from samples on input border vertices; a vertex that moves along its
+ * input loop's polyline (by arc length) stays on the input's border, so the loops keep their
+ * samples, and it stays strictly between its two border neighbours (at most half way to each),
+ * so the loop keeps its order.  finish() checks the order: the vertices of an output border
+ * loop that are attached to one input loop, consecutively, must lie at distinct places, in the
+ * loop's order (the output's border halfedges run the way the input's do), once round the loop
+ * for a whole output loop, and no other output loop may touch that input loop; the others (a
+ * repair's sample off the border, a pinched vertex, a part out of order) do not slide.
  */
 template <class Kernel, class PolygonMesh>
 class Border_tracks
@@ -47,7 +50,8 @@ class Border_tracks
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
 
   struct Loop { std::vector<Point> points; std::vector<double> arc; };   // arc[i]: length up to point i; arc.back(): the loop's
-  struct Place { std::size_t loop; double s; };
+  // a vertex's loop and arc length, and its border neighbours ahead and behind on the loop
+  struct Place { std::size_t loop; double s; vertex_descriptor ahead, behind; };
 
 public:
   // a loop of the input's border, its points in order
@@ -64,15 +68,81 @@ public:
   std::size_t number_of_loops() const { return m_loops.size(); }
 
   // v of the output sits at point `index` of loop `loop`
-  void attach(vertex_descriptor v, std::size_t loop, std::size_t index) { m_place[v] = Place{loop, m_loops[loop].arc[index]}; }
+  void attach(vertex_descriptor v, std::size_t loop, std::size_t index)
+  {
+    m_place[v] = Place{loop, m_loops[loop].arc[index], vertex_descriptor(), vertex_descriptor()};
+  }
+
+  // after the attachments: the output's border loops checked as above, the others detached
+  void finish(const PolygonMesh& out)
+  {
+    std::vector<std::vector<vertex_descriptor> > cycles;   // output border loops, in their halfedges' order
+    std::vector<std::size_t> cycles_on(m_loops.size(), 0);
+    std::set<halfedge_descriptor> seen;
+    for(halfedge_descriptor h0 : halfedges(out)) {
+      if(!CGAL::is_border(h0, out) || seen.count(h0)) continue;
+      std::vector<vertex_descriptor> cycle;
+      halfedge_descriptor h = h0;
+      do { seen.insert(h); cycle.push_back(source(h, out)); h = next(h, out); } while(h != h0 && cycle.size() <= num_halfedges(out));
+      // (every input loop the cycle touches counts it)
+      std::set<std::size_t> loops;
+      for(vertex_descriptor v : cycle) {
+        const auto it = m_place.find(v);
+        if(it != m_place.end()) loops.insert(it->second.loop);
+      }
+      for(std::size_t l : loops) ++cycles_on[l];
+      cycles.push_back(std::move(cycle));
+    }
+    for(const std::vector<vertex_descriptor>& cycle : cycles) {
+      const std::size_t n = cycle.size();
+      std::vector<const Place*> place(n, nullptr);
+      for(std::size_t i = 0; i < n; ++i) {
+        const auto it = m_place.find(cycle[i]);
+        if(it != m_place.end() && cycles_on[it->second.loop] == 1) place[i] = &it->second;
+      }
+      // runs of consecutive vertices on one loop: whole cycles must go once round it, parts of
+      // cycles less, every step forward (the output's border runs the way the input's does)
+      std::vector<char> keep(n, 0);
+      const bool whole = std::all_of(place.begin(), place.end(), [&](const Place* p) { return p && p->loop == place[0]->loop; });
+      auto same_loop = [&](std::size_t i, std::size_t j) { return place[i] && place[j] && place[i]->loop == place[j]->loop; };
+      std::size_t first = 0;   // a run's start: a vertex whose predecessor does not continue it
+      if(!whole) while(first < n && same_loop((first + n - 1) % n, first)) ++first;
+      for(std::size_t k = 0; k < n && n >= 3; ) {
+        const std::size_t i0 = (first + k) % n;
+        std::size_t len = 1;
+        while(len < n && same_loop((i0 + len - 1) % n, (i0 + len) % n)) ++len;
+        if(place[i0]) {
+          const double length = m_loops[place[i0]->loop].arc.back();
+          double turn = 0;
+          bool forward = true;
+          const std::size_t steps = whole ? n : len - 1;
+          for(std::size_t j = 0; j < steps; ++j) {
+            const double gap = wrap(place[(i0 + j + 1) % n]->s - place[(i0 + j) % n]->s, length);
+            forward = forward && gap > 0;
+            turn += gap;
+          }
+          const bool ok = forward && (whole ? std::abs(turn - length) <= 1e-9 * length : turn < length);
+          for(std::size_t j = 0; j < len; ++j) keep[(i0 + j) % n] = ok;
+        }
+        k += len;
+      }
+      for(std::size_t i = 0; i < n; ++i) {
+        const auto it = m_place.find(cycle[i]);
+        if(it == m_place.end()) continue;
+        if(!keep[i]) { m_place.erase(it); continue; }
+        it->second.ahead = cycle[(i + 1) % n];
+        it->second.behind = cycle[(i + n - 1) % n];
+      }
+    }
+  }
 
   // whether v can slide, and by how much (arc length) back and forward: half the way to its
   // border neighbours along the loop
-  bool range(const PolygonMesh& out, vertex_descriptor v, double& back, double& forward) const
+  bool range(vertex_descriptor v, double& back, double& forward) const
   {
     const Place* here;
     double behind, ahead;
-    if(!neighbour_places(out, v, here, behind, ahead)) return false;
+    if(!neighbour_places(v, here, behind, ahead)) return false;
     forward = 0.5 * ahead;
     back = 0.5 * behind;
     return true;
@@ -86,7 +156,7 @@ public:
   {
     const Place* here;
     double behind, ahead;
-    if(!neighbour_places(out, v, here, behind, ahead)) return 0;
+    if(!neighbour_places(v, here, behind, ahead)) return 0;
     std::vector<typename Kernel::Triangle_3> star;
     for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
       if(!CGAL::is_border(h, out)) star.emplace_back(get(vpm, source(h, out)), p, get(vpm, target(next(h, out), out)));
@@ -125,31 +195,18 @@ public:
 
 private:
   // v's place, and how far (arc length) its border neighbours are behind and ahead of it on
-  // its loop; false when v is not on a track (or its neighbours are not on its loop)
-  bool neighbour_places(const PolygonMesh& out, vertex_descriptor v, const Place*& here, double& behind, double& ahead) const
+  // its loop; false when v is not on a track, or its neighbours are not on either side of it
+  bool neighbour_places(vertex_descriptor v, const Place*& here, double& behind, double& ahead) const
   {
     const auto it = m_place.find(v);
     if(it == m_place.end()) return false;
-    vertex_descriptor neighbour[2];
-    int found = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-      if(CGAL::is_border(h, out) || CGAL::is_border(opposite(h, out), out)) {
-        if(found == 2) return false;   // a pinched vertex
-        neighbour[found++] = source(h, out);
-      }
-    }
-    if(found != 2) return false;
+    const auto a = m_place.find(it->second.ahead), b = m_place.find(it->second.behind);
+    if(a == m_place.end() || b == m_place.end() || a->second.loop != it->second.loop || b->second.loop != it->second.loop)
+      return false;
     const double length = m_loops[it->second.loop].arc.back();
-    double forward_to[2];
-    for(int k = 0; k < 2; ++k) {
-      const auto n = m_place.find(neighbour[k]);
-      if(n == m_place.end() || n->second.loop != it->second.loop) return false;
-      forward_to[k] = wrap(n->second.s - it->second.s, length);
-    }
-    // going forward from v the next border vertex comes first, the previous one last
-    ahead = (std::min)(forward_to[0], forward_to[1]);
-    behind = length - (std::max)(forward_to[0], forward_to[1]);
-    if(!(ahead > 0) || !(behind > 0)) return false;
+    ahead = wrap(a->second.s - it->second.s, length);
+    behind = wrap(it->second.s - b->second.s, length);
+    if(!(ahead > 0) || !(behind > 0) || !(ahead + behind < length)) return false;
     here = &it->second;
     return true;
   }
@@ -182,7 +239,10 @@ private:
 /*
  * Moves that made the output cut through itself go back (undo_intersecting_moves()), and so do
  * the places of the border vertices among them: `places` holds, for every entry of `moved`, the
- * place on its track before (or a NaN for a vertex off the tracks).  Returns the number undone.
+ * place on its track before (or a NaN for a vertex off the tracks).  Undoing some slides and not
+ * others can leave a border vertex past its neighbour (each slide was checked against the places
+ * of the moment): the slides of such vertices go back too, and the output is checked again.
+ * Returns the number of entries undone.
  */
 template <class Kernel, class PolygonMesh, class OutputVpm>
 std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Border_tracks<Kernel, PolygonMesh>& tracks,
@@ -190,14 +250,34 @@ std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Bor
                                                            typename Kernel::Point_3> >& moved,
                                      const std::vector<double>& places)
 {
-  const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> who = [&moved]() {
-    std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> w;
-    for(const auto& m : moved) w.push_back(m.first);
-    return w;
-  }();
-  const std::size_t undone = undo_intersecting_moves<Kernel>(out, vpm, moved);
-  for(std::size_t i = moved.size(); i-- > 0;)
-    if(moved[i].first == boost::graph_traits<PolygonMesh>::null_vertex() && !std::isnan(places[i])) tracks.set_place(who[i], places[i]);
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  const vertex_descriptor null_vertex = boost::graph_traits<PolygonMesh>::null_vertex();
+  std::vector<vertex_descriptor> who;
+  for(const auto& m : moved) who.push_back(m.first);
+  std::vector<char> placed_back(moved.size(), 0);
+  std::size_t undone = 0;
+  for(int round = 0; round < 8; ++round) {
+    undone += undo_intersecting_moves<Kernel>(out, vpm, moved);
+    for(std::size_t i = moved.size(); i-- > 0;)
+      if(moved[i].first == null_vertex && !placed_back[i]) {
+        if(!std::isnan(places[i])) tracks.set_place(who[i], places[i]);
+        placed_back[i] = 1;
+      }
+    // the border vertices that slid and are no longer between their neighbours
+    std::set<vertex_descriptor> disordered;
+    double back, forward;
+    for(std::size_t i = 0; i < moved.size(); ++i)
+      if(!std::isnan(places[i]) && !tracks.range(who[i], back, forward)) disordered.insert(who[i]);
+    if(disordered.empty()) break;
+    for(std::size_t i = moved.size(); i-- > 0;) {
+      if(moved[i].first == null_vertex || !disordered.count(moved[i].first)) continue;
+      put(vpm, moved[i].first, moved[i].second);
+      tracks.set_place(who[i], places[i]);
+      moved[i].first = null_vertex;
+      placed_back[i] = 1;
+      ++undone;
+    }
+  }
   return undone;
 }
 
@@ -237,7 +317,7 @@ std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm,
     std::size_t moved_this_pass = 0;
     for(vertex_descriptor v : vertices(out)) {
       double back = 0, forward = 0;
-      if(!CGAL::is_border(v, out) || !tracks.range(out, v, back, forward)) continue;
+      if(!CGAL::is_border(v, out) || !tracks.range(v, back, forward)) continue;
       const Point old = get(vpm, v);
       if(!(worst_star_score<Kernel>(out, vpm, v, old) < threshold)) continue;
       double edge_sum = 0;

@@ -38,7 +38,8 @@ namespace internal {
  * where the output is too coarse for the input (the rims of thin parts, tips): there the
  * output is a chord under the input, or a vertex the fit pushed out stands off it.  The
  * symmetric Hausdorff distance is the largest of these, so here the vertices around the largest
- * ones move, in 3D, to where the largest distance around them is smallest.
+ * ones move, in 3D (border vertices along the input's border), to where the largest distance
+ * around them is smallest.
  *
  * The distance of a face: the largest of the distances of the input points matched to it (the
  * input's vertices, matched by a walk from the output vertex of their cell's sample as in
@@ -48,7 +49,8 @@ namespace internal {
  * of the way along it).  The distance of a vertex's star: the largest over its faces and the
  * vertex itself, the star's points re-matched to its nearest face.  Each round, every
  * vertex whose star reaches `share` times the largest distance (the round's threshold) moves,
- * largest first, by a pattern search (the normal and two tangents, from half the star's
+ * largest first, by a pattern search (the normal and two tangents, or both ways along the
+ * track for a border vertex, from half the star's
  * distance, halved when no direction gains, stopped once the star is under the threshold: going
  * on to the star's own minimum cost Qavg 0.001-0.002 more for no lower peak): a trial point is
  * refused when it turns a triangle of the star over, lies farther than `clamp` mean star edges
@@ -151,7 +153,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   // ---- the vertices' distances to the input (search tree), the input face near each
   std::vector<Foot> vertex_foot(nv);
   std::vector<double> vertex_error(nv, 0.);
-  std::vector<char> movable(nv, 0);   // (border vertices: while on a track, see below)
+  std::vector<char> movable(nv, 0);   // (a border vertex is skipped later when it cannot slide)
   for(std::size_t k = 0; k < nv; ++k)
     movable[k] = halfedge(vertex_list[k], out) != null_halfedge;
   // f(i) for i in [0, n), on `threads` threads (each i writes only its own entries)
@@ -322,7 +324,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
       // a border vertex slides along its track (on the input's border, between its neighbours)
       double back = 0, forward = 0;
       const bool on_border = bool(CGAL::is_border(v, out));
-      if(on_border && !tracks.range(out, v, back, forward)) continue;
+      if(on_border && !tracks.range(v, back, forward)) continue;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         if(CGAL::is_border(h, out)) continue;
         const face_descriptor f = face(h, out);
