@@ -65,8 +65,6 @@ public:
     m_loops.push_back(std::move(l));
   }
 
-  std::size_t number_of_loops() const { return m_loops.size(); }
-
   // v of the output sits at point `index` of loop `loop`
   void attach(vertex_descriptor v, std::size_t loop, std::size_t index)
   {
@@ -103,7 +101,7 @@ public:
       // runs of consecutive vertices on one loop: whole cycles must go once round it, parts of
       // cycles less, every step forward (the output's border runs the way the input's does)
       std::vector<char> keep(n, 0);
-      const bool whole = std::all_of(place.begin(), place.end(), [&](const Place* p) { return p && p->loop == place[0]->loop; });
+      const bool whole = place[0] && std::all_of(place.begin(), place.end(), [&](const Place* p) { return p && p->loop == place[0]->loop; });
       auto same_loop = [&](std::size_t i, std::size_t j) { return place[i] && place[j] && place[i]->loop == place[j]->loop; };
       std::size_t first = 0;   // a run's start: a vertex whose predecessor does not continue it
       if(!whole) while(first < n && same_loop((first + n - 1) % n, first)) ++first;
