@@ -254,8 +254,9 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       triangles and projected onto the input; after the rounds (when there is at least one),
  *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
- *       triangles are best (border vertices along the input's border), and a sweep of local searches for the mean shape and even edge
- *       lengths (the topology and the vertex count stay)}
+ *       triangles are best (border vertices along the input's border), and a sweep of local
+ *       searches for the mean shape and even edge lengths (the topology and the vertex count
+ *       stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
  *   \cgalParamNEnd

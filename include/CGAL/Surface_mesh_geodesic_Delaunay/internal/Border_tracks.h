@@ -307,8 +307,6 @@ std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm,
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename Kernel::Point_3 Point;
-  typedef typename Kernel::Vector_3 Vector;
-  auto cross = Kernel().construct_cross_product_vector_3_object();
   std::vector<std::pair<vertex_descriptor, Point> > moved;
   std::vector<double> places;
   for(std::size_t pass = 0; pass < passes; ++pass) {
@@ -332,16 +330,8 @@ std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm,
       auto score = [&](double offset) -> double {
         if(!(offset > -back && offset < forward) || std::abs(offset) > reach) return -1;
         const Point p = tracks.position(v, offset);
-        double smallest = std::numeric_limits<double>::infinity(), gap = std::numeric_limits<double>::infinity();
-        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-          if(CGAL::is_border(h, out)) continue;
-          const Point& a = get(vpm, source(h, out));
-          const Point& b = get(vpm, target(next(h, out), out));
-          if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return -1;
-          smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
-          gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
-        }
-        if(gap > CGAL::square(fidelity * mean_edge) || tracks.border_error(out, vpm, v, p) > border_allowed) return -1;
+        const double smallest = moved_star_score<Kernel>(out, vpm, v, old, p, CGAL::square(fidelity * mean_edge));
+        if(smallest < 0 || tracks.border_error(out, vpm, v, p) > border_allowed) return -1;
         return smallest;
       };
       const double start = score(0);

@@ -103,6 +103,29 @@ double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
   return worst;
 }
 
+// the worst target_score() of the triangles around v with v moved from `old` to p, or -1 when
+// the move is refused: it turns a triangle over, or leaves `old` farther than
+// sqrt(allowed_gap2) from the new star (the guards of the local searches on the input)
+template <class Kernel, class PolygonMesh, class OutputVpm>
+double moved_star_score(const PolygonMesh& out, const OutputVpm& vpm,
+                        typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
+                        const typename Kernel::Point_3& old, const typename Kernel::Point_3& p, double allowed_gap2)
+{
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  double smallest = std::numeric_limits<double>::infinity(), gap = std::numeric_limits<double>::infinity();
+  for(auto h : CGAL::halfedges_around_target(v, out)) {
+    if(CGAL::is_border(h, out)) continue;
+    const typename Kernel::Point_3& a = get(vpm, source(h, out));
+    const typename Kernel::Point_3& b = get(vpm, target(next(h, out), out));
+    if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return -1;
+    smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
+    gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
+  }
+  if(gap > allowed_gap2) return -1;
+  return smallest;
+}
+
 // the faces of `out` that intersect another face (PMP::self_intersections), both faces of every
 // intersecting pair, in the order of the pairs
 template <class Kernel, class PolygonMesh, class OutputVpm>
@@ -267,7 +290,6 @@ public:
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
-    auto cross = Kernel().construct_cross_product_vector_3_object();
     auto score_of_face = [&](face_descriptor f) {
       const halfedge_descriptor h = halfedge(f, out);
       return target_score<Kernel>(get(vpm_out, source(h, out)), get(vpm_out, target(h, out)),
@@ -300,18 +322,7 @@ public:
           // the smallest score of the star with v at p, or -1 when p is refused
           auto score = [&](const Point& p) -> double {
             if(CGAL::to_double(CGAL::squared_distance(old, p)) > CGAL::square(max_jump * mean_edge)) return -1;
-            double smallest = std::numeric_limits<double>::infinity();
-            double gap = std::numeric_limits<double>::infinity();
-            for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-              const Point& a = get(vpm_out, source(h, out));
-              const Point& b = get(vpm_out, target(next(h, out), out));
-              const Vector n0 = cross(Vector(a, old), Vector(a, b)), n1 = cross(Vector(a, p), Vector(a, b));
-              if(!(CGAL::to_double(n0 * n1) > 0)) return -1;
-              smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
-              gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
-            }
-            if(gap > CGAL::square(fidelity * mean_edge)) return -1;
-            return smallest;
+            return moved_star_score<Kernel>(out, vpm_out, v, old, p, CGAL::square(fidelity * mean_edge));
           };
           const double start = score(old);
           Point best = old;
