@@ -838,6 +838,33 @@ TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
   EXPECT_GT(off_their_input_vertex, 0u);
 }
 
+// Border_tracks::border_error() sees both ways: an output of two triangles (b, v, w), (v, a, w)
+// in the plane z = 0 on an input loop v, q, b, w, a whose point q between v and b lies inside
+// the triangle (b, v, w).  The input's border points are all on the output (0 that way), but the
+// border edge vb passes over the bay v-q-b: its midpoint (1, 0) is 1/sqrt(5) from the loop there
+// (the largest of the seven points sampled on the edge; the edge va runs along the loop).
+TEST(Output_optimisation, the_border_error_measures_border_edges_across_a_bay)
+{
+  Mesh out;
+  const vertex_descriptor b = out.add_vertex(Point(0, 0, 0)), v = out.add_vertex(Point(2, 0, 0)),
+                          a = out.add_vertex(Point(4, 0, 0)), w = out.add_vertex(Point(2, 2, 0));
+  ASSERT_NE(out.add_face(b, v, w), Mesh::null_face());
+  ASSERT_NE(out.add_face(v, a, w), Mesh::null_face());
+  SMGD::internal::Border_tracks<K, Mesh> tracks;
+  // the output's border runs v -> b -> w -> a (border halfedges' order), and so does the loop
+  tracks.add_loop({Point(2, 0, 0), Point(1, 0.5, 0), Point(0, 0, 0), Point(2, 2, 0), Point(4, 0, 0)});
+  tracks.attach(v, 0, 0);
+  tracks.attach(b, 0, 2);
+  tracks.attach(w, 0, 3);
+  tracks.attach(a, 0, 4);
+  tracks.finish(out);
+  double back = 0, forward = 0;
+  ASSERT_TRUE(tracks.range(v, back, forward));
+  EXPECT_NEAR(tracks.border_error(out, out.points(), v, out.point(v)), 1 / std::sqrt(5.), 1e-12);
+  // a's border edges, va and aw, both run along the loop
+  EXPECT_NEAR(tracks.border_error(out, out.points(), a, out.point(a)), 0., 1e-12);
+}
+
 // internal::closest_point_in_triangle() against CGAL's point-triangle distance, on random points
 // around random triangles (some nearly degenerate): the same squared distance up to 1e-12
 // relative, weights in [0, 1] summing to 1

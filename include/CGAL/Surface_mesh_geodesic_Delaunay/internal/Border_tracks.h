@@ -146,9 +146,12 @@ public:
     return true;
   }
 
-  // how far the input's border strays from the output around v with v at p: the largest
-  // distance from the loop's points between v's border neighbours to the star of v (0 when v
-  // cannot slide)
+  // how far the input's border and the output's stray from each other around v with v at p: the
+  // largest distance from the loop's points between v's border neighbours to the star of v, and
+  // from the points of v's two border edges (seven on each) to that part of the loop (0 when v
+  // cannot slide).  The second side is where a border edge cuts across a bay of a hole, over
+  // nothing: without it, slides on stanford-bunny -> 5,000 left border edges 0.43 % of the
+  // diagonal from the input (0.30 % with it).
   template <class OutputVpm>
   double border_error(const PolygonMesh& out, const OutputVpm& vpm, vertex_descriptor v, const Point& p) const
   {
@@ -163,13 +166,27 @@ public:
     const std::size_t n = l.points.size();
     std::size_t i = std::size_t(std::upper_bound(l.arc.begin(), l.arc.end() - 1, from) - l.arc.begin()) % n;
     double largest = 0;
+    std::vector<Point> between(1, point_at(l, from));   // the loop from the neighbour behind to the one ahead
     for(std::size_t k = 0; k < n; ++k, i = (i + 1) % n) {
       const double along = wrap(l.arc[i] - from, length);
       if(!(along > 0) || !(along < span)) break;
+      between.push_back(l.points[i]);
       double nearest = std::numeric_limits<double>::infinity();
       for(const auto& t : star) nearest = (std::min)(nearest, CGAL::to_double(CGAL::squared_distance(l.points[i], t)));
       largest = (std::max)(largest, nearest);
     }
+    between.push_back(point_at(l, wrap(from + span, length)));
+    for(const Point& q : {get(vpm, here->behind), get(vpm, here->ahead)})
+      for(int k = 1; k < 8; ++k) {
+        const double t = k / 8.;
+        const Point c(CGAL::to_double(p.x()) + t * (CGAL::to_double(q.x()) - CGAL::to_double(p.x())),
+                      CGAL::to_double(p.y()) + t * (CGAL::to_double(q.y()) - CGAL::to_double(p.y())),
+                      CGAL::to_double(p.z()) + t * (CGAL::to_double(q.z()) - CGAL::to_double(p.z())));
+        double nearest = std::numeric_limits<double>::infinity();
+        for(std::size_t s = 0; s + 1 < between.size(); ++s)
+          nearest = (std::min)(nearest, CGAL::to_double(CGAL::squared_distance(c, typename Kernel::Segment_3(between[s], between[s + 1]))));
+        largest = (std::max)(largest, nearest);
+      }
     return std::sqrt(largest);
   }
 
@@ -288,9 +305,9 @@ std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Bor
  * fifth of the mean incident edge, the step halved when neither gains.  A place is refused when
  * it turns a triangle of the star over, lies farther than `max_jump` mean incident edges along
  * the track, leaves the start (a point of the input's border) more than `fidelity` mean
- * edges away from the new star, or takes the new star farther from the input's border
- * between v's neighbours than the larger of `border_fidelity` mean edges and its start value
- * (`border_error()`; measured, seed 1: without it lato270.ply -> 3,000 went from 0.935 % to
+ * edges away from the new star, or takes the new star and the input's border between v's
+ * neighbours farther from each other than the larger of `border_fidelity` mean edges and its
+ * start value (`border_error()`, both ways since session 16; measured, seed 1, one way only: without it lato270.ply -> 3,000 went from 0.935 % to
  * 1.010 % of the diagonal in Hausdorff distance, an input border vertex left 1.18 -> 2.11
  * units from the output; with 0.2, 0.565 %, Qmin 0.207 instead of 0.243, the other seven
  * inputs with borders of benchmark/README's session 15 within 0.02 in Qmin and no higher in

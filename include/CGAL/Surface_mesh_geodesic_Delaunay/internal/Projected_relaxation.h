@@ -685,14 +685,15 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
  * angle under `threshold` (radians) is flipped to cd when that raises the smallest angle of the
  * two triangles by more than `margin`, with the guards of `valence_flips()`: cd not already an
  * edge, a and b keep a valence of at least 3, the new triangles face the way the old ones did,
- * and the new edge's midpoint is no farther from the input than the old one's (up to 1 % of
- * the edge).  Sweeps the edges in order until none flips (at most `max_sweeps`).  Returns the
- * number of flips.
+ * and the new edge's midpoint is no farther from the input than the old one's (up to
+ * `fidelity_slack` times the new edge's length, 1 % by default).  Sweeps the edges in order
+ * until none flips (at most `max_sweeps`).  Returns the number of flips.
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
                         const SquaredDistanceToInput& squared_distance_to_input, double threshold, double margin,
-                        std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>* flipped = nullptr)
+                        std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>* flipped = nullptr,
+                        double fidelity_slack = 0.01)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -717,7 +718,7 @@ std::size_t angle_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_
       const double worst_new = (std::min)(angle(pc, pd, pb), angle(pd, pc, pa));
       if(!(worst_new > worst_old + margin)) continue;
       if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
-      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
+      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, fidelity_slack)) continue;
       CGAL::Euler::flip_edge(h, out);
       if(flipped) flipped->push_back(h);
       ++this_sweep;
