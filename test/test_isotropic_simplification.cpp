@@ -838,6 +838,24 @@ TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
   EXPECT_GT(off_their_input_vertex, 0u);
 }
 
+// The needle pass after the worst-triangle passes (angle flips of edges of triangles under 15
+// degrees, with a 5 % fidelity guard, then those passes again): measured on mech-holes-shark ->
+// 300, without it a needle at a hole was left (smallest angle 13.4 degrees, Qmin 0.261), with it
+// 30.5 degrees and Qmin 0.608, the Hausdorff distance the same (2.346 % of the diagonal).
+TEST(Output_optimisation, the_needle_pass_opens_the_needles_left_at_holes)
+{
+  const Mesh& m = cached_mesh("mech-holes-shark");
+  Mesh out;
+  const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(300));
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
+  EXPECT_GE(q.min_angle_degrees, 25.);
+  EXPECT_GE(q.q_min, 0.5);
+  EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
+  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+}
+
 // Border_tracks::border_error() sees both ways: an output of two triangles (b, v, w), (v, a, w)
 // in the plane z = 0 on an input loop v, q, b, w, a whose point q between v and b lies inside
 // the triangle (b, v, w).  The input's border points are all on the output (0 that way), but the

@@ -738,8 +738,9 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // border vertex of valence 2 whose one triangle kept Q 0.21 and 10 degrees, its flip
     // refused by the 1 % guard for a new edge 0.04 % of the diagonal from the input): edges of
     // a triangle under 15 degrees flipped with valence_3_flips()' looser 5 % guard, then the
-    // worst triangles treated again (with all edges under 35 degrees instead, Laurana50k ->
-    // 2,000 went from 0.486 to 0.56-0.58 % in Hausdorff distance, with either guard)
+    // worst triangles treated again (mech-holes-shark -> 300: smallest angle 13.4 -> 30.5
+    // degrees, blobby_3cc -> 1,000 7.1 -> 29.5; with all edges under 35 degrees instead,
+    // Laurana50k -> 2,000 went from 0.486 to 0.56-0.58 % in Hausdorff distance, either guard)
     if(keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 15 * degree, 0.5 * degree, &flipped, 0.05)) > 0) {
       result.border_slides += internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.2, 0.25);
       r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
