@@ -307,14 +307,15 @@ std::size_t undo_intersecting_slides(PolygonMesh& out, const OutputVpm& vpm, Bor
  * the track, leaves the start (a point of the input's border) more than `fidelity` mean
  * edges away from the new star, or takes the new star and the input's border between v's
  * neighbours farther from each other than the larger of `border_fidelity` mean edges and its
- * start value (`border_error()`, both ways since session 16; measured, seed 1, one way only: without it lato270.ply -> 3,000 went from 0.935 % to
- * 1.010 % of the diagonal in Hausdorff distance, an input border vertex left 1.18 -> 2.11
- * units from the output; with 0.2, 0.565 %, Qmin 0.207 instead of 0.243, the other seven
- * inputs with borders of benchmark/README's session 15 within 0.02 in Qmin and no higher in
- * Hausdorff distance; with 0.05 Qmin fell on six of the eight, with 0.1 on four, and
- * Laurana50k's Hausdorff distance rose from 0.486 % to 0.61 %).  `passes` sweeps in vertex order, each after one that moved;
- * then the moves that made the output intersect itself go back.  Sequential and deterministic.
- * Returns the number of moves kept.
+ * start value (`border_error()`, both ways since session 16; measured one way, seed 1: without
+ * it lato270.ply -> 3,000 went from 0.935 % to 1.010 % of the diagonal in Hausdorff distance,
+ * an input border vertex left 1.18 -> 2.11 units from the output; with 0.2, 0.565 %, Qmin 0.207
+ * instead of 0.243, the other seven inputs with borders of benchmark/README's session 15 within
+ * 0.02 in Qmin and no higher in Hausdorff distance; with 0.05 Qmin fell on six of the eight,
+ * with 0.1 on four, and Laurana50k's Hausdorff distance rose from 0.486 % to 0.61 %).
+ * `passes` sweeps in vertex order, each after one that moved; then the moves that made the
+ * output intersect itself go back.  Sequential and deterministic.  Returns the number of moves
+ * kept.
  */
 template <class Kernel, class PolygonMesh, class OutputVpm>
 std::size_t raise_worst_border_triangles(PolygonMesh& out, const OutputVpm& vpm, Border_tracks<Kernel, PolygonMesh>& tracks,
