@@ -809,6 +809,18 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
 
+// an output of an input with borders: the input's topology, its border loops in their order, no
+// self-intersection, and a worst triangle of at least `min_angle` degrees and Q `min_q`
+void expect_sound_border_output(const Mesh& m, const Mesh& out, double min_angle, double min_q)
+{
+  EXPECT_EQ(component_topology(out), component_topology(m));
+  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
+  EXPECT_GE(q.min_angle_degrees, min_angle);
+  EXPECT_GE(q.q_min, min_q);
+  EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
+  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+}
+
 // the output's border vertices slide along the input's border loops for the triangles against
 // the border: measured on mech-holes-shark -> 400, with them held on the input border
 // vertices (before the slides) the smallest angle was 18.5 degrees and Qmin 0.359, with the
@@ -821,12 +833,7 @@ TEST(Output_optimisation, border_vertices_slide_along_the_input_border)
   const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(400));
   ASSERT_TRUE(r.valid);
   EXPECT_GT(r.border_slides, 0u);
-  EXPECT_EQ(component_topology(out), component_topology(m));
-  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
-  EXPECT_GE(q.min_angle_degrees, 25.);
-  EXPECT_GE(q.q_min, 0.45);
-  EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
-  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+  expect_sound_border_output(m, out, 25., 0.45);
   std::size_t off_their_input_vertex = 0;
   for(auto v : vertices(out)) {
     if(!CGAL::is_border(v, out)) continue;
@@ -848,12 +855,7 @@ TEST(Output_optimisation, the_needle_pass_opens_the_needles_left_at_holes)
   Mesh out;
   const SMGD::Isotropic_simplification_result r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(300));
   ASSERT_TRUE(r.valid);
-  EXPECT_EQ(component_topology(out), component_topology(m));
-  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
-  EXPECT_GE(q.min_angle_degrees, 25.);
-  EXPECT_GE(q.q_min, 0.5);
-  EXPECT_EQ(border_loops_out_of_order(m, out), 0u);
-  EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
+  expect_sound_border_output(m, out, 25., 0.5);
 }
 
 // Border_tracks::border_error() sees both ways: an output of two triangles (b, v, w), (v, a, w)
