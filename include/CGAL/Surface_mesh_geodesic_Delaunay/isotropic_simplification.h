@@ -732,8 +732,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // first the border vertices along the input's border (see
     // internal::raise_worst_border_triangles(): mech-holes-shark -> 400, smallest angle 18.5 ->
     // 29.3 degrees, stanford-bunny -> 5,000 10.0 -> 21.3), then the interior ones
-    result.border_slides = internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.2, 0.25);
-    r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
+    auto raise_worst_triangles_border_first = [&]() {
+      result.border_slides += internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.2, 0.25);
+      r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
+    };
+    raise_worst_triangles_border_first();
     // needles the moves could not open (seen at a small hole of stanford-bunny -> 5,000: a
     // border vertex of valence 2 whose one triangle kept Q 0.21 and 10 degrees, its flip
     // refused by the 1 % guard for a new edge 0.04 % of the diagonal from the input): edges of
@@ -741,10 +744,8 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // worst triangles treated again (mech-holes-shark -> 300: smallest angle 13.4 -> 30.5
     // degrees, blobby_3cc -> 1,000 7.1 -> 29.5; with all edges under 35 degrees instead,
     // Laurana50k -> 2,000 went from 0.486 to 0.56-0.58 % in Hausdorff distance, either guard)
-    if(keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 15 * degree, 0.5 * degree, &flipped, 0.05)) > 0) {
-      result.border_slides += internal::raise_worst_border_triangles(tm_out, out_vpm, tracks, 1.1, 8, 0.05, 0.2, 0.25);
-      r.raise_worst_triangles(tm_out, out_vpm, 1.1, 8, 0.05, 0.25);
-    }
+    if(keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 15 * degree, 0.5 * degree, &flipped, 0.05)) > 0)
+      raise_worst_triangles_border_first();
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)

@@ -178,10 +178,7 @@ public:
     between.push_back(point_at(l, wrap(from + span, length)));
     for(const Point& q : {get(vpm, here->behind), get(vpm, here->ahead)})
       for(int k = 1; k < 8; ++k) {
-        const double t = k / 8.;
-        const Point c(CGAL::to_double(p.x()) + t * (CGAL::to_double(q.x()) - CGAL::to_double(p.x())),
-                      CGAL::to_double(p.y()) + t * (CGAL::to_double(q.y()) - CGAL::to_double(p.y())),
-                      CGAL::to_double(p.z()) + t * (CGAL::to_double(q.z()) - CGAL::to_double(p.z())));
+        const Point c = interpolate(p, q, k / 8.);
         double nearest = std::numeric_limits<double>::infinity();
         for(std::size_t s = 0; s + 1 < between.size(); ++s)
           nearest = (std::min)(nearest, CGAL::to_double(CGAL::squared_distance(c, typename Kernel::Segment_3(between[s], between[s + 1]))));
@@ -235,6 +232,12 @@ private:
     const Point& a = l.points[i];
     const Point& b = l.points[(i + 1) % l.points.size()];
     if(t == 0) return a;
+    return interpolate(a, b, t);
+  }
+
+  // the point a fraction t of the way from a to b
+  static Point interpolate(const Point& a, const Point& b, double t)
+  {
     return Point(CGAL::to_double(a.x()) + t * (CGAL::to_double(b.x()) - CGAL::to_double(a.x())),
                  CGAL::to_double(a.y()) + t * (CGAL::to_double(b.y()) - CGAL::to_double(a.y())),
                  CGAL::to_double(a.z()) + t * (CGAL::to_double(b.z()) - CGAL::to_double(a.z())));
