@@ -874,6 +874,55 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
   }
 }
 
+// A saddle vertex reached along a known direction puts windows only into the faces of its
+// shadow sector (Xin_Wang_propagation::set_saddle_sectors()): the distances are those of the
+// runs that emit into all its faces, with fewer windows.  Real meshes with many saddles, one
+// and 30 vertex sources, the default scheme and ICH.  Tolerance: close(), 1e-9 relative (the
+// two runs keep different windows, which may round a distance differently).
+TEST(Exact_geodesics, saddles_emit_only_into_their_shadow_sector)
+{
+  namespace I = SMGD::internal;
+  typedef I::Xin_Wang_propagation P;
+  for(const char* name : {"armadillo", "elephant", "mech-holes-shark", "knot1"}) {
+    const Mesh& m = cached_mesh(name);
+    const double diag = bbox_diagonal(m);
+    I::Intrinsic_mesh im;
+    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
+                            [&](Mesh::Halfedge_index h) {
+                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+                            }, im);
+    // the angles the sectors use: within 1e-4 of the sums of the corners' arc cosines (the
+    // sectors' margin is 1e-3), a saddle's positions increasing from 0 around it
+    std::size_t saddles = 0;
+    for(std::size_t v = 0; v < im.number_of_vertices(); ++v) {
+      const I::Index vi = I::Index(v);
+      if(std::isnan(im.total_angle(vi))) continue;
+      ++saddles;
+      EXPECT_NEAR(im.total_angle(vi), im.angle_sum(vi), 1e-4) << name << " vertex " << v;
+      EXPECT_GT(im.angle_sum(vi), 2 * CGAL_PI) << name << " vertex " << v;
+      float last = -1;
+      im.for_each_outgoing(vi, [&](I::Index h) { EXPECT_GT(im.angular_position(h), last); last = im.angular_position(h); });
+      EXPECT_LT(last, im.total_angle(vi));
+    }
+    EXPECT_GT(saddles, im.number_of_vertices() / 10) << name;
+    for(P::Algorithm algorithm : {P::BUCKETED, P::ICH})
+      for(std::size_t sources : {std::size_t(1), std::size_t(30)}) {
+        P sector(im), all(im);
+        all.set_saddle_sectors(false);
+        for(P* p : {&sector, &all}) {
+          p->set_algorithm(algorithm);
+          const std::vector<vertex_descriptor> vs = random_vertices(m, sources, 79);
+          for(std::size_t i = 0; i < vs.size(); ++i) p->add_vertex_source(I::Index(std::size_t(vs[i])), I::Index(i));
+          p->propagate();
+        }
+        for(vertex_descriptor v : vertices(m))
+          ASSERT_TRUE(close(sector.distance(I::Index(std::size_t(v))), all.distance(I::Index(std::size_t(v))), diag))
+            << name << " sources " << sources << " vertex " << std::size_t(v);
+        EXPECT_LT(sector.statistics().windows_created, all.statistics().windows_created) << name;
+      }
+  }
+}
+
 // A target run pruned by a lower bound of the distance to the targets and an upper bound of
 // theirs (Xin_Wang_propagation::set_target_pruning()) gives the targets the distances of the
 // same run unpruned, in every propagation scheme, and explores less.  Real meshes; per trial a

@@ -156,6 +156,7 @@ public:
   {
     assign_prefaulted(m_dist, mesh.number_of_vertices(), infinity);
     assign_prefaulted(m_label, mesh.number_of_vertices(), null_index);
+    assign_prefaulted(m_arrival, mesh.number_of_vertices(), std::numeric_limits<float>::quiet_NaN());
     assign_prefaulted(m_hstate, mesh.number_of_halfedges(), Halfedge_state());
     // Address space only (pages are mapped as they are written): lists that would otherwise
     // double while a run grows, each copy leaving a resident hole in the heap
@@ -254,6 +255,9 @@ public:
   void set_algorithm(Algorithm a) { m_algorithm = a; m_dirty = true; }
   /// BUCKETED: bucket width as a multiple of the mean edge length
   void set_bucket_width_factor(double f) { m_bucket_factor = f > 0 ? f : 1; m_dirty = true; }
+  /// a saddle vertex puts windows only into its shadow sector (default; see emit_from_vertex()),
+  /// or, with false, into all its faces (as Chen-Han and Xin-Wang state it: the same distances)
+  void set_saddle_sectors(bool b) { m_saddle_sectors = b; m_dirty = true; }
   Algorithm algorithm() const { return m_algorithm; }
 
   bool has_sources() const { return !m_vertex_sources.empty() || !m_face_sources.empty(); }
@@ -545,7 +549,7 @@ private:
   void reset_results()
   {
     m_field_valid = false;
-    for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
+    for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; m_arrival[v] = no_arrival(); }
     if(!m_vertex_parent.empty())
       for(Index v : m_touched_vertices) m_vertex_parent[v] = null_index;
     m_touched_vertices.clear();
@@ -805,10 +809,28 @@ private:
     push(key_of(d), v | vertex_bit);
   }
 
+  static float no_arrival() { return std::numeric_limits<float>::quiet_NaN(); }
+
+  // The direction from the apex c of h towards the image (sx, sy) of a window of h, as an
+  // angular position around c (Intrinsic_mesh::angular_position()): prev(h) leaves c towards
+  // source(h), and the direction lies in the face's corner at c, counterclockwise from it.
+  float window_arrival(Index h, double sx, double sy, double cx, double cy) const
+  {
+    const Index out = Intrinsic_mesh::prev(h);
+    const float start = m_mesh.angular_position(out);
+    if(std::isnan(start)) return no_arrival();
+    const double ux = -cx, uy = -cy, wx = sx - cx, wy = sy - cy;
+    const double phi = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+    return start + float(phi > 0 ? phi : 0.);
+  }
+
   // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
-  bool relax_vertex(Index v, double d, Index label, Index provider)
+  // `arrival`: where the path comes from, as an angular position around v (see
+  // emit_from_vertex()), or no_arrival()
+  bool relax_vertex(Index v, double d, Index label, Index provider, float arrival = no_arrival())
   {
     if(!(d < m_dist[v])) return false;
+    m_arrival[v] = arrival;
     if(m_dist[v] == infinity) m_touched_vertices.push_back(v);
     if(m_incremental && m_field_stamp[v] != m_field_run) { m_field_stamp[v] = m_field_run; m_improved.push_back(v); }
     m_dist[v] = d;
@@ -1044,10 +1066,21 @@ private:
 
   void emit_from_vertex(Index v, double d, Index label)
   {
+    // A shortest path through an interior saddle v leaves it at least pi away, on both sides,
+    // from the direction it came from (else cutting the corner at v would shorten it): with
+    // that direction known (m_arrival, an angular position around v), the faces whose corner at
+    // v lies outside that sector get no window (the margin covers the rounding of the angles).
+    const float arrival = m_arrival[v];
+    const bool sector = m_saddle_sectors && !std::isnan(arrival);
+    const double total = sector ? double(m_mesh.total_angle(v)) : 0.;
+    const double pi = 3.14159265358979323846, margin = 1e-3;
+    const double lo = pi - margin, hi = total - pi + margin;
     // relax the neighbours along edges, and put a window over each opposite edge
     m_mesh.for_each_outgoing(v, [&](Index h) {
       const Index u = m_mesh.target(h);
-      if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit) && m_mesh.is_saddle(u))
+      const Index back = m_mesh.opposite(h);
+      if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit,
+                      back == null_index ? no_arrival() : m_mesh.angular_position(back)) && m_mesh.is_saddle(u))
         push_vertex_event(u, m_dist[u]);
       const Index hp = Intrinsic_mesh::prev(h);
       if(m_mesh.opposite(hp) == null_index) { // border edge into v: its other end is no target of v's outgoing
@@ -1056,6 +1089,15 @@ private:
           push_vertex_event(w, m_dist[w]);
       }
       if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) return;
+      if(sector) {
+        // the face's corner at v, [start, start + corner] relative to the arrival
+        const double position = double(m_mesh.angular_position(h));
+        const double after = double(m_mesh.angular_position(m_mesh.opposite(Intrinsic_mesh::prev(h))));
+        const double corner = (after > position ? after : total) - position;
+        double start = position - double(arrival);
+        if(start < 0) start += total;
+        if(!((start <= hi && start + corner >= lo) || start + corner - total >= lo)) return;
+      }
       const Index e = Intrinsic_mesh::next(h);   // edge opposite v in this face
       const Index g = m_mesh.opposite(e);
       if(g == null_index || m_mesh.is_degenerate_face(Intrinsic_mesh::face(g))) return;
@@ -1151,8 +1193,7 @@ private:
       if(key <= m_max_distance) push(key_of(key), allocate(w));
       return;
     }
-    // EDGE_BATCHED: the vertex filters run when the batch is propagated (and,
-    // cheaply, here)
+    // EDGE_BATCHED: the filter on the edge's ends, here only (see process_halfedge())
     if(m_offer_filter == 1 && !survives_edge_ends(w, L, m_dist[v1], m_dist[v2])) return;
     if(m_offer_filter == 2 && !prune_by_vertices(w)) return;
     const double key = window_key(w);
@@ -1200,7 +1241,7 @@ private:
       if(dc < recorded && longer(recorded, dc)) {  // a clearly better window: it may split
         best.apex_dist = apex_bound(dc); best.apex_x = crossing_of(xs, L);
         const Index c = m_mesh.apex(h);
-        if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
+        if(relax_vertex(c, dc, w.label, id, window_arrival(h, w.sx, w.sy, cx, cy)) && m_mesh.is_saddle(c))
           push_vertex_event(c, dc);
       } else {
         // One angle, one split: a window reaching the apex later than the
@@ -1230,7 +1271,7 @@ private:
   {
     const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
     const Index c = m_mesh.apex(h);
-    if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c)) push_vertex_event(c, dc);
+    if(relax_vertex(c, dc, w.label, id, window_arrival(h, w.sx, w.sy, cx, cy)) && m_mesh.is_saddle(c)) push_vertex_event(c, dc);
   }
 
   // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
@@ -1247,27 +1288,15 @@ private:
     }
     hs.set_pending_head(no_window);
 
-    // vertex filters with the current bounds (what they read about the face
-    // ahead and the face behind, once for the batch)
+    // The vertex filters ran when the windows were offered (the edge's ends), not again here
+    // with the bounds of now and the face ahead and behind: that pruned 0.2 % of the windows
+    // (armadillo +1 Loop -> 2,500: 50K of 23M; one source on bunny00 or the 711K mesh: 1-2 %
+    // more windows without it) for a sixth of the time (one source on the 711K mesh: 11.7 ->
+    // 9.7 s; the evolution's runs -13 %).
     const double L = m_mesh.length(h);
     double cx, cy;
     m_mesh.apex_frame(h, cx, cy);
-    const double D1 = m_dist[m_mesh.source(h)], D2 = m_dist[m_mesh.target(h)], Dc = m_dist[m_mesh.apex(h)];
-    const Index o = m_mesh.opposite(h);
-    double bx = 0, by = 0, Db = infinity;
-    if(o != null_index) {
-      m_mesh.apex_frame(o, bx, by);
-      bx = L - bx;  // length(o) = L
-      Db = m_dist[m_mesh.apex(o)];
-    }
-    std::size_t n = 0;
-    for(Index id : m_batch) {
-      const Window& w = m_windows[id];
-      if(survives_edge_ends(w, L, D1, D2) && !dominated_by_point(w, cx, cy, Dc) && !dominated_by_point(w, bx, by, Db))
-        m_batch[n++] = id;
-      else --m_live;
-    }
-    m_batch.resize(n);
+    const std::size_t n = m_batch.size();
 
     // one angle, one split, over the batch: the window reaching the apex first
     // (if clearly better than any earlier one) may split, the others keep the
@@ -1293,7 +1322,8 @@ private:
         best.apex_dist = apex_bound(dmin); best.apex_x = crossing_of(m_batch_xs[imin], L);
         winner = imin;
         const Index c = m_mesh.apex(h);
-        if(relax_vertex(c, dmin, m_windows[m_batch[imin]].label, m_batch[imin]) && m_mesh.is_saddle(c))
+        const Window& wmin = m_windows[m_batch[imin]];
+        if(relax_vertex(c, dmin, wmin.label, m_batch[imin], window_arrival(h, wmin.sx, wmin.sy, cx, cy)) && m_mesh.is_saddle(c))
           push_vertex_event(c, dmin);
       }
     }
@@ -1597,6 +1627,7 @@ private:
   double m_cut = infinity, m_dropped_min = infinity;
   double m_stop_key = infinity;
   bool m_keep_windows = false;
+  bool m_saddle_sectors = true;
   bool m_dirty = true;
   // incremental runs (set_vertex_field())
   bool m_field_valid = false, m_incremental = false;
@@ -1606,6 +1637,7 @@ private:
 
   std::vector<double> m_dist;
   std::vector<Index> m_label;
+  std::vector<float> m_arrival;   // per vertex, see relax_vertex()
   std::vector<Index> m_touched_vertices;
   // Everything the propagation keeps per halfedge, in 10 bytes (with many
   // sources every halfedge's state is live: it is most of a run's memory).
