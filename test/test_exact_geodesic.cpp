@@ -883,6 +883,10 @@ TEST(Exact_geodesics, saddles_emit_only_into_their_shadow_sector)
 {
   namespace I = SMGD::internal;
   typedef I::Xin_Wang_propagation P;
+  for(int k = 0; k <= 100000; ++k) {
+    const double angle = CGAL_PI * k / 100000, r = 0.5 + (k % 7);
+    EXPECT_NEAR(I::Intrinsic_mesh::approximate_angle(r * std::cos(angle), r * std::sin(angle)), angle, 2e-5) << angle;
+  }
   for(const char* name : {"armadillo", "elephant", "mech-holes-shark", "knot1"}) {
     const Mesh& m = cached_mesh(name);
     const double diag = bbox_diagonal(m);
@@ -891,14 +895,17 @@ TEST(Exact_geodesics, saddles_emit_only_into_their_shadow_sector)
                             [&](Mesh::Halfedge_index h) {
                               return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
                             }, im);
-    // the angles the sectors use: within 1e-4 of the sums of the corners' arc cosines (the
-    // sectors' margin is 1e-3), a saddle's positions increasing from 0 around it
+    // the angles the sectors use: within 2e-5 a corner (Intrinsic_mesh::approximate_angle())
+    // of the sums of the corners' arc cosines (the sectors' margin is 1e-3), a saddle's
+    // positions increasing from 0 around it
     std::size_t saddles = 0;
     for(std::size_t v = 0; v < im.number_of_vertices(); ++v) {
       const I::Index vi = I::Index(v);
       if(std::isnan(im.total_angle(vi))) continue;
       ++saddles;
-      EXPECT_NEAR(im.total_angle(vi), im.angle_sum(vi), 1e-4) << name << " vertex " << v;
+      std::size_t corners = 0;
+      im.for_each_outgoing(vi, [&](I::Index) { ++corners; });
+      EXPECT_NEAR(im.total_angle(vi), im.angle_sum(vi), 2e-5 * double(corners)) << name << " vertex " << v;
       EXPECT_GT(im.angle_sum(vi), 2 * CGAL_PI) << name << " vertex " << v;
       float last = -1;
       im.for_each_outgoing(vi, [&](I::Index h) { EXPECT_GT(im.angular_position(h), last); last = im.angular_position(h); });

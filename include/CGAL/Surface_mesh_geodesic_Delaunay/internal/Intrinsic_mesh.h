@@ -181,6 +181,20 @@ public:
   /// the order of for_each_outgoing(); NaN at other vertices.
   float total_angle(Index v) const { return m_total_angle[v]; }
   float angular_position(Index h) const { return m_angular_position[h]; }
+  /// atan2(s, c) for s >= 0, within 2e-5 (Abramowitz and Stegun's polynomial 4.4.49 for atan
+  /// on [0, 1], 1e-5, and the rounding; acos or atan2 per corner cost 5 % of a 100-source run
+  /// on 104K vertices, this a tenth of it)
+  static double approximate_angle(double c, double s)
+  {
+    const double pi = 3.14159265358979323846;
+    const double ac = std::abs(c);
+    if(!(s > 0) && !(ac > 0)) return 0.;
+    const bool steep = s > ac;
+    const double t = steep ? ac / s : s / ac, t2 = t * t;
+    double a = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
+    if(steep) a = 0.5 * pi - a;
+    return c < 0 ? pi - a : a;
+  }
   bool is_isolated(Index v) const { return (m_vflags[v] & ISOLATED) != 0; }
 
   /// calls `f(h)` for every halfedge `h` whose source is `v`: around `v` by `opposite(prev(h))`
@@ -394,23 +408,9 @@ private:
     compute_angular_positions();
   }
 
-  // atan2(s, c) for s >= 0, within 1e-5 (a polynomial for atan on [0, 1]; acos or atan2 per
-  // corner cost 5 % of a 100-source run on 104K vertices, this a tenth of it)
-  static double approximate_angle(double c, double s)
-  {
-    const double pi = 3.14159265358979323846;
-    const double ac = std::abs(c);
-    if(!(s > 0) && !(ac > 0)) return 0.;
-    const bool steep = s > ac;
-    const double t = steep ? ac / s : s / ac, t2 = t * t;
-    double a = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
-    if(steep) a = 0.5 * pi - a;
-    return c < 0 ? pi - a : a;
-  }
-
   // The corners' angles become angular positions around the vertices that have them (see
-  // total_angle()), NaN elsewhere.  Each corner is within 1e-5 of its angle: a vertex of more
-  // than 64 corners is left out, so that a position is within 1e-3 (the margin of the sectors,
+  // total_angle()), NaN elsewhere.  Each corner is within 2e-5 of its angle: a vertex of more
+  // than 32 corners is left out, so that a position is within 1e-3 (the margin of the sectors,
   // Xin_Wang_propagation::emit_from_vertex()).
   void compute_angular_positions()
   {
@@ -420,7 +420,7 @@ private:
       bool kept = !(m_vflags[v] & (BORDER | MULTI_FAN | ISOLATED)) && (m_vflags[v] & SADDLE);
       std::size_t corners = 0;
       if(kept)
-        for_each_outgoing(Index(v), [&](Index h) { if(m_degenerate_face[face(h)] || ++corners > 64) kept = false; });
+        for_each_outgoing(Index(v), [&](Index h) { if(m_degenerate_face[face(h)] || ++corners > 32) kept = false; });
       double position = 0;
       for_each_outgoing(Index(v), [&](Index h) {
         const double corner = double(m_angular_position[h]);

@@ -820,8 +820,8 @@ private:
     const float start = m_mesh.angular_position(out);
     if(std::isnan(start)) return no_arrival();
     const double ux = -cx, uy = -cy, wx = sx - cx, wy = sy - cy;
-    const double phi = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
-    return start + float(phi > 0 ? phi : 0.);
+    const double cross = ux * wy - uy * wx;   // (>= 0 but for rounding)
+    return start + float(Intrinsic_mesh::approximate_angle(ux * wx + uy * wy, cross > 0 ? cross : 0.));
   }
 
   // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
@@ -1069,7 +1069,8 @@ private:
     // A shortest path through an interior saddle v leaves it at least pi away, on both sides,
     // from the direction it came from (else cutting the corner at v would shorten it): with
     // that direction known (m_arrival, an angular position around v), the faces whose corner at
-    // v lies outside that sector get no window (the margin covers the rounding of the angles).
+    // v lies outside that sector get no window.  (The margin, 1e-3, covers the approximation of
+    // the angles: 2e-5 a corner, at most 32 corners, and as much for the arrival.)
     const float arrival = m_arrival[v];
     const bool sector = m_saddle_sectors && !std::isnan(arrival);
     const double total = sector ? double(m_mesh.total_angle(v)) : 0.;
@@ -1089,14 +1090,22 @@ private:
           push_vertex_event(w, m_dist[w]);
       }
       if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) return;
+      // the part [from, to] of the face's corner at v (angles from the direction of h) in the
+      // sector
+      double from = 0, to = infinity;
       if(sector) {
-        // the face's corner at v, [start, start + corner] relative to the arrival
         const double position = double(m_mesh.angular_position(h));
         const double after = double(m_mesh.angular_position(m_mesh.opposite(Intrinsic_mesh::prev(h))));
         const double corner = (after > position ? after : total) - position;
-        double start = position - double(arrival);
+        double start = position - double(arrival);   // the corner is [start, start + corner] from the arrival
         if(start < 0) start += total;
-        if(!((start <= hi && start + corner >= lo) || start + corner - total >= lo)) return;
+        from = corner; to = 0;
+        for(double turn : {0., total}) {   // the sector [lo, hi], and once more a turn later
+          const double a = std::max(0., lo - start + turn), b = std::min(corner, hi - start + turn);
+          if(a <= b) { from = std::min(from, a); to = std::max(to, b); }
+        }
+        if(from > to) return;
+        if(to >= corner) to = infinity;
       }
       const Index e = Intrinsic_mesh::next(h);   // edge opposite v in this face
       const Index g = m_mesh.opposite(e);
@@ -1104,7 +1113,14 @@ private:
       const double Lg = m_mesh.length(g);
       double ex, ey;
       m_mesh.apex_frame(e, ex, ey);
-      Window w{0., Lg, Lg - ex, -ey, d, g, label, v | vertex_bit, no_window, 0.f,
+      // in g's frame v is at (Lg - ex, -ey), target(h) at (Lg, 0) and the corner turns
+      // counterclockwise from it: the ray at angle t from v -> target(h) meets the edge at x(t)
+      auto x_at = [&](double t, double fallback) {
+        const double dx = ex * std::cos(t) - ey * std::sin(t), dy = ex * std::sin(t) + ey * std::cos(t);
+        return dy > 0 ? std::max(0., std::min(Lg, Lg - ex + ey * dx / dy)) : fallback;
+      };
+      const double b1 = from > 0 ? x_at(from, Lg) : Lg, b0 = to < infinity ? x_at(to, 0.) : 0.;
+      Window w{b0, std::max(b0, b1), Lg - ex, -ey, d, g, label, v | vertex_bit, no_window, 0.f,
                face_holds_source(Intrinsic_mesh::face(h), null_index)};
       offer(w);
     });
