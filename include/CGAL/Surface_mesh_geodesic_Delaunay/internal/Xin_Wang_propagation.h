@@ -273,6 +273,7 @@ public:
     choose_chunk_size(m_vertex_sources.size() + m_face_sources.size());
     for(const auto& vs : m_vertex_sources) {
       relax_vertex(vs.first, 0., vs.second, null_index);
+      m_arrival[vs.first] = no_arrival();
       push_vertex_event(vs.first, 0.);  // sources emit even when not saddles
     }
     mark_source_faces();
@@ -351,6 +352,7 @@ public:
       const Index v = Index(it->first), label = Index(it->second);
       m_vertex_sources.emplace_back(v, label);
       relax_vertex(v, 0., label, null_index);
+      m_arrival[v] = no_arrival();
       push_vertex_event(v, 0.);
     }
     run_queue();
@@ -549,7 +551,7 @@ private:
   void reset_results()
   {
     m_field_valid = false;
-    for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; m_arrival[v] = no_arrival(); }
+    for(Index v : m_touched_vertices) { m_dist[v] = infinity; m_label[v] = null_index; }
     if(!m_vertex_parent.empty())
       for(Index v : m_touched_vertices) m_vertex_parent[v] = null_index;
     m_touched_vertices.clear();
@@ -809,6 +811,15 @@ private:
     push(key_of(d), v | vertex_bit);
   }
 
+  // A saddle v given the distance d: its event, and where its path comes from, as an angular
+  // position around v (see emit_from_vertex()), or no_arrival().  (Only saddles and sources
+  // emit, so only theirs are kept, written with every distance they are given.)
+  void queue_saddle(Index v, double d, float arrival)
+  {
+    m_arrival[v] = arrival;
+    push_vertex_event(v, d);
+  }
+
   static float no_arrival() { return std::numeric_limits<float>::quiet_NaN(); }
 
   // The direction from the apex c of h towards the image (sx, sy) of a window of h, as an
@@ -825,12 +836,9 @@ private:
   }
 
   // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
-  // `arrival`: where the path comes from, as an angular position around v (see
-  // emit_from_vertex()), or no_arrival()
-  bool relax_vertex(Index v, double d, Index label, Index provider, float arrival = no_arrival())
+  bool relax_vertex(Index v, double d, Index label, Index provider)
   {
     if(!(d < m_dist[v])) return false;
-    m_arrival[v] = arrival;
     if(m_dist[v] == infinity) m_touched_vertices.push_back(v);
     if(m_incremental && m_field_stamp[v] != m_field_run) { m_field_stamp[v] = m_field_run; m_improved.push_back(v); }
     m_dist[v] = d;
@@ -1080,14 +1088,13 @@ private:
     m_mesh.for_each_outgoing(v, [&](Index h) {
       const Index u = m_mesh.target(h);
       const Index back = m_mesh.opposite(h);
-      if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit,
-                      back == null_index ? no_arrival() : m_mesh.angular_position(back)) && m_mesh.is_saddle(u))
-        push_vertex_event(u, m_dist[u]);
+      if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit) && m_mesh.is_saddle(u))
+        queue_saddle(u, m_dist[u], back == null_index ? no_arrival() : m_mesh.angular_position(back));
       const Index hp = Intrinsic_mesh::prev(h);
       if(m_mesh.opposite(hp) == null_index) { // border edge into v: its other end is no target of v's outgoing
         const Index w = m_mesh.source(hp);
         if(relax_vertex(w, d + m_mesh.length(hp), label, v | vertex_bit) && m_mesh.is_saddle(w))
-          push_vertex_event(w, m_dist[w]);
+          queue_saddle(w, m_dist[w], no_arrival());
       }
       if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) return;
       // the part [from, to] of the face's corner at v (angles from the direction of h) in the
@@ -1136,7 +1143,7 @@ private:
     if(zeros == 2) { // at a corner
       const Index v = m_mesh.source(3 * fs.face + Index(nonzero));
       relax_vertex(v, 0., fs.label, null_index);
-      push_vertex_event(v, 0.);
+      queue_saddle(v, 0., no_arrival());
       return;
     }
     seed_point_in_face(fs.face, fs.w, fs.label, true);
@@ -1152,7 +1159,7 @@ private:
     for(int i = 0; i < 3; ++i) {
       const Index v = m_mesh.source(3 * f + Index(i));
       if(relax_vertex(v, hyp(px - cx[i], py - cy[i]), label, null_index) && m_mesh.is_saddle(v))
-        push_vertex_event(v, m_dist[v]);
+        queue_saddle(v, m_dist[v], no_arrival());
     }
     if(m_mesh.is_degenerate_face(f)) return;
     for(int i = 0; i < 3; ++i) {
@@ -1257,8 +1264,8 @@ private:
       if(dc < recorded && longer(recorded, dc)) {  // a clearly better window: it may split
         best.apex_dist = apex_bound(dc); best.apex_x = crossing_of(xs, L);
         const Index c = m_mesh.apex(h);
-        if(relax_vertex(c, dc, w.label, id, window_arrival(h, w.sx, w.sy, cx, cy)) && m_mesh.is_saddle(c))
-          push_vertex_event(c, dc);
+        if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c))
+          queue_saddle(c, dc, window_arrival(h, w.sx, w.sy, cx, cy));
       } else {
         // One angle, one split: a window reaching the apex later than the
         // recorded one keeps only the child on its own side of the winner's ray
@@ -1287,7 +1294,7 @@ private:
   {
     const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
     const Index c = m_mesh.apex(h);
-    if(relax_vertex(c, dc, w.label, id, window_arrival(h, w.sx, w.sy, cx, cy)) && m_mesh.is_saddle(c)) push_vertex_event(c, dc);
+    if(relax_vertex(c, dc, w.label, id) && m_mesh.is_saddle(c)) queue_saddle(c, dc, window_arrival(h, w.sx, w.sy, cx, cy));
   }
 
   // EDGE_BATCHED: propagate all windows waiting on halfedge h across its face
@@ -1339,8 +1346,8 @@ private:
         winner = imin;
         const Index c = m_mesh.apex(h);
         const Window& wmin = m_windows[m_batch[imin]];
-        if(relax_vertex(c, dmin, wmin.label, m_batch[imin], window_arrival(h, wmin.sx, wmin.sy, cx, cy)) && m_mesh.is_saddle(c))
-          push_vertex_event(c, dmin);
+        if(relax_vertex(c, dmin, wmin.label, m_batch[imin]) && m_mesh.is_saddle(c))
+          queue_saddle(c, dmin, window_arrival(h, wmin.sx, wmin.sy, cx, cy));
       }
     }
     const std::uint16_t best_x = m_hstate[h].apex_x;
@@ -1653,7 +1660,7 @@ private:
 
   std::vector<double> m_dist;
   std::vector<Index> m_label;
-  std::vector<float> m_arrival;   // per vertex, see relax_vertex()
+  std::vector<float> m_arrival;   // per saddle, see queue_saddle()
   std::vector<Index> m_touched_vertices;
   // Everything the propagation keeps per halfedge, in 10 bytes (with many
   // sources every halfedge's state is live: it is most of a run's memory).
