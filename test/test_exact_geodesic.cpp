@@ -895,21 +895,25 @@ TEST(Exact_geodesics, saddles_emit_only_into_their_shadow_sector)
                             [&](Mesh::Halfedge_index h) {
                               return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
                             }, im);
-    // the angles the sectors use: within 2e-5 a corner (Intrinsic_mesh::approximate_angle())
-    // of the sums of the corners' arc cosines (the sectors' margin is 1e-3), a saddle's
-    // positions increasing from 0 around it
+    // the angles the sectors use: each corner within 2e-5 of its arc cosine
+    // (Intrinsic_mesh::approximate_angle(); the sectors' margin is 1e-3), and around an
+    // interior saddle more than 2 pi
     std::size_t saddles = 0;
     for(std::size_t v = 0; v < im.number_of_vertices(); ++v) {
       const I::Index vi = I::Index(v);
-      if(std::isnan(im.total_angle(vi))) continue;
+      if(!im.is_interior_saddle(vi)) continue;
       ++saddles;
+      double sum = 0;
       std::size_t corners = 0;
-      im.for_each_outgoing(vi, [&](I::Index) { ++corners; });
-      EXPECT_NEAR(im.total_angle(vi), im.angle_sum(vi), 2e-5 * double(corners)) << name << " vertex " << v;
+      im.for_each_outgoing(vi, [&](I::Index h) {
+        const double a = im.length(h), b = im.length(I::Intrinsic_mesh::prev(h)), c = im.length(I::Intrinsic_mesh::next(h));
+        const double exact = std::acos(std::max(-1., std::min(1., (a * a + b * b - c * c) / (2 * a * b))));
+        EXPECT_NEAR(im.corner_angle_at(h), exact, 2e-5) << name << " vertex " << v;
+        sum += im.corner_angle_at(h);
+        ++corners;
+      });
+      EXPECT_NEAR(sum, im.angle_sum(vi), 2e-5 * double(corners)) << name << " vertex " << v;
       EXPECT_GT(im.angle_sum(vi), 2 * CGAL_PI) << name << " vertex " << v;
-      float last = -1;
-      im.for_each_outgoing(vi, [&](I::Index h) { EXPECT_GT(im.angular_position(h), last); last = im.angular_position(h); });
-      EXPECT_LT(last, im.total_angle(vi));
     }
     EXPECT_GT(saddles, im.number_of_vertices() / 10) << name;
     for(P::Algorithm algorithm : {P::BUCKETED, P::ICH})

@@ -175,15 +175,19 @@ public:
   bool is_border(Index v) const { return (m_vflags[v] & BORDER) != 0; }
   bool is_saddle(Index v) const { return (m_vflags[v] & SADDLE) != 0; }
 
-  /// Angles around the interior saddles with one fan and no degenerate face (where a shortest
-  /// path bends only with at least pi on both sides): `total_angle(v)` is v's angle sum and
-  /// `angular_position(h)`, for h out of v, the angle from v's first outgoing halfedge to h in
-  /// the order of for_each_outgoing(); NaN at other vertices.
-  float total_angle(Index v) const { return m_total_angle[v]; }
-  float angular_position(Index h) const { return m_angular_position[h]; }
+  /// the corner angle at source(h) in h's face, within 2e-5 (approximate_angle()); NaN in a
+  /// degenerate face
+  float corner_angle_at(Index h) const { return m_corner_angle[h]; }
+  /// an interior saddle with one fan, where a shortest path bends only with at least pi on both
+  /// sides (see Xin_Wang_propagation::emit_from_vertex())
+  bool is_interior_saddle(Index v) const
+  {
+    return (m_vflags[v] & (BORDER | SADDLE | ISOLATED | MULTI_FAN)) == SADDLE;
+  }
+
   /// atan2(s, c) for s >= 0, within 2e-5 (Abramowitz and Stegun's polynomial 4.4.49 for atan
-  /// on [0, 1], 1e-5, and the rounding; acos or atan2 per corner cost 5 % of a 100-source run
-  /// on 104K vertices, this a tenth of it)
+  /// on [0, 1], 1e-5, and the rounding).  Every corner of the mesh gets one when it is built:
+  /// +8 ms on 104K vertices, +35 ms on 437K (a 100-source run there: -25 %, see the sectors)
   static double approximate_angle(double c, double s)
   {
     const double pi = 3.14159265358979323846;
@@ -195,6 +199,7 @@ public:
     if(steep) a = 0.5 * pi - a;
     return c < 0 ? pi - a : a;
   }
+
   bool is_isolated(Index v) const { return (m_vflags[v] & ISOLATED) != 0; }
 
   /// calls `f(h)` for every halfedge `h` whose source is `v`: around `v` by `opposite(prev(h))`
@@ -326,8 +331,7 @@ private:
     assign_prefaulted(m_vflags, m_nv, (unsigned char)(0));
     std::vector<Angle_accumulator> angles;
     assign_prefaulted(angles, m_nv, Angle_accumulator());
-    // per halfedge, until compute_angular_positions(): its corner's angle (NaN if degenerate)
-    assign_prefaulted(m_angular_position, m_he.size(), std::numeric_limits<float>::quiet_NaN());
+    assign_prefaulted(m_corner_angle, m_he.size(), std::numeric_limits<float>::quiet_NaN());
     double sum = 0;
     for(std::size_t f = 0; f < nf; ++f) {
       Halfedge_record* r = &m_he[3 * f];
@@ -371,7 +375,7 @@ private:
         double cs = (adj1 * adj1 + adj2 * adj2 - opp * opp) * 0.5 * inv;
         cs = cs < -1 ? -1 : (cs > 1 ? 1 : cs);
         angles[r[i].source].add(cs, twice_area * inv);
-        m_angular_position[3 * f + i] = float(approximate_angle(cs, twice_area * inv));
+        m_corner_angle[3 * f + i] = float(approximate_angle(cs, twice_area * inv));
       }
     }
     m_mean_length = nh ? sum / double(nh) : 0.;
@@ -405,30 +409,6 @@ private:
       if(angles[v].exceeds(border ? 1 : 2)) m_vflags[v] |= SADDLE;
     }
     release_temporary(angles);
-    compute_angular_positions();
-  }
-
-  // The corners' angles become angular positions around the vertices that have them (see
-  // total_angle()), NaN elsewhere.  Each corner is within 2e-5 of its angle: a vertex of more
-  // than 32 corners is left out, so that a position is within 1e-3 (the margin of the sectors,
-  // Xin_Wang_propagation::emit_from_vertex()).
-  void compute_angular_positions()
-  {
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    assign_prefaulted(m_total_angle, m_nv, nan);
-    for(std::size_t v = 0; v < m_nv; ++v) {
-      bool kept = !(m_vflags[v] & (BORDER | MULTI_FAN | ISOLATED)) && (m_vflags[v] & SADDLE);
-      std::size_t corners = 0;
-      if(kept)
-        for_each_outgoing(Index(v), [&](Index h) { if(m_degenerate_face[face(h)] || ++corners > 32) kept = false; });
-      double position = 0;
-      for_each_outgoing(Index(v), [&](Index h) {
-        const double corner = double(m_angular_position[h]);
-        m_angular_position[h] = kept ? float(position) : nan;
-        position += corner;
-      });
-      if(kept) m_total_angle[v] = float(position);
-    }
   }
 
   // The pages of a temporary about to be freed are given back first: freed inside a heap that
@@ -455,7 +435,7 @@ private:
   std::vector<Halfedge_record> m_he;
   std::vector<char> m_degenerate_face;
   std::vector<unsigned char> m_vflags;
-  std::vector<float> m_total_angle, m_angular_position;   // see total_angle()
+  std::vector<float> m_corner_angle;   // per halfedge, see corner_angle_at()
   std::vector<char> m_length_set;   // while building
   std::vector<Index> m_first_out;              // per vertex, or its slot in m_fan_begin (MULTI_FAN)
   std::vector<Index> m_fan_begin, m_fan_out;   // the stars of the MULTI_FAN vertices

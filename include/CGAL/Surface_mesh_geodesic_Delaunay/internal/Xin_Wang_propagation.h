@@ -156,7 +156,7 @@ public:
   {
     assign_prefaulted(m_dist, mesh.number_of_vertices(), infinity);
     assign_prefaulted(m_label, mesh.number_of_vertices(), null_index);
-    assign_prefaulted(m_arrival, mesh.number_of_vertices(), std::numeric_limits<float>::quiet_NaN());
+    assign_prefaulted(m_arrival, mesh.number_of_vertices(), no_arrival());
     assign_prefaulted(m_hstate, mesh.number_of_halfedges(), Halfedge_state());
     // Address space only (pages are mapped as they are written): lists that would otherwise
     // double while a run grows, each copy leaving a resident hole in the heap
@@ -811,28 +811,30 @@ private:
     push(key_of(d), v | vertex_bit);
   }
 
-  // A saddle v given the distance d: its event, and where its path comes from, as an angular
-  // position around v (see emit_from_vertex()), or no_arrival().  (Only saddles and sources
-  // emit, so only theirs are kept, written with every distance they are given.)
-  void queue_saddle(Index v, double d, float arrival)
+  // Where the shortest path to a saddle comes from: the direction at `offset` radians
+  // counterclockwise from the outgoing halfedge `out` (inside out's corner), or no halfedge.
+  struct Arrival { Index out; float offset; };
+  static Arrival no_arrival() { return Arrival{null_index, 0.f}; }
+
+  // A saddle v given the distance d: its event, and where its path comes from (see
+  // emit_from_vertex()).  (Only saddles and sources emit, so only theirs are kept, written with
+  // every distance they are given.)
+  void queue_saddle(Index v, double d, Arrival arrival)
   {
     m_arrival[v] = arrival;
     push_vertex_event(v, d);
   }
 
-  static float no_arrival() { return std::numeric_limits<float>::quiet_NaN(); }
-
-  // The direction from the apex c of h towards the image (sx, sy) of a window of h, as an
-  // angular position around c (Intrinsic_mesh::angular_position()): prev(h) leaves c towards
-  // source(h), and the direction lies in the face's corner at c, counterclockwise from it.
-  float window_arrival(Index h, double sx, double sy, double cx, double cy) const
+  // The direction from the apex c of h towards the image (sx, sy) of a window of h: prev(h)
+  // leaves c towards source(h), and the direction lies in the face's corner at c,
+  // counterclockwise from it.
+  Arrival window_arrival(Index h, double sx, double sy, double cx, double cy) const
   {
-    const Index out = Intrinsic_mesh::prev(h);
-    const float start = m_mesh.angular_position(out);
-    if(std::isnan(start)) return no_arrival();
+    if(!m_mesh.is_interior_saddle(m_mesh.apex(h))) return no_arrival();
     const double ux = -cx, uy = -cy, wx = sx - cx, wy = sy - cy;
     const double cross = ux * wy - uy * wx;   // (>= 0 but for rounding)
-    return start + float(Intrinsic_mesh::approximate_angle(ux * wx + uy * wy, cross > 0 ? cross : 0.));
+    const double angle = Intrinsic_mesh::approximate_angle(ux * wx + uy * wy, cross > 0 ? cross : 0.);
+    return Arrival{Intrinsic_mesh::prev(h), float(angle)};
   }
 
   // provider encoding for path tracing: window id, or vertex | vertex_bit, or null (source)
@@ -1077,34 +1079,46 @@ private:
     // A shortest path through an interior saddle v leaves it at least pi away, on both sides,
     // from the direction it came from (else cutting the corner at v would shorten it): with
     // that direction known (m_arrival, an angular position around v), the faces whose corner at
-    // v lies outside that sector get no window.  (The margin, 1e-3, covers the approximation of
-    // the angles: 2e-5 a corner, at most 32 corners, and as much for the arrival.)
-    const float arrival = m_arrival[v];
-    const bool sector = m_saddle_sectors && !std::isnan(arrival);
-    const double total = sector ? double(m_mesh.total_angle(v)) : 0.;
+    // v lies outside that sector get no window.  Angles run counterclockwise around v from its
+    // first outgoing halfedge, in the order of for_each_outgoing().  (The margin, 1e-3, covers
+    // the approximation of the angles: 2e-5 a corner, at most 32 corners, and as much for the
+    // arrival; a saddle of more corners, or with a degenerate face, emits into all.)
+    const Arrival arrival = m_arrival[v];
+    bool sector = m_saddle_sectors && arrival.out != null_index && m_mesh.is_interior_saddle(v);
+    double total = 0, from_arrival = 0;   // v's angle sum; the arrival's angle
+    if(sector) {
+      std::size_t corners = 0;
+      bool found = false;
+      m_mesh.for_each_outgoing(v, [&](Index h) {
+        if(h == arrival.out) { from_arrival = total + double(arrival.offset); found = true; }
+        total += double(m_mesh.corner_angle_at(h));   // (NaN in a degenerate face)
+        ++corners;
+      });
+      sector = found && corners <= 32 && total > 0;   // (false if NaN)
+    }
     const double pi = 3.14159265358979323846, margin = 1e-3;
     const double lo = pi - margin, hi = total - pi + margin;
+    double position = 0;   // of the halfedge being walked
     // relax the neighbours along edges, and put a window over each opposite edge
     m_mesh.for_each_outgoing(v, [&](Index h) {
       const Index u = m_mesh.target(h);
       const Index back = m_mesh.opposite(h);
       if(relax_vertex(u, d + m_mesh.length(h), label, v | vertex_bit) && m_mesh.is_saddle(u))
-        queue_saddle(u, m_dist[u], back == null_index ? no_arrival() : m_mesh.angular_position(back));
+        queue_saddle(u, m_dist[u], Arrival{back, 0.f});
       const Index hp = Intrinsic_mesh::prev(h);
       if(m_mesh.opposite(hp) == null_index) { // border edge into v: its other end is no target of v's outgoing
         const Index w = m_mesh.source(hp);
         if(relax_vertex(w, d + m_mesh.length(hp), label, v | vertex_bit) && m_mesh.is_saddle(w))
           queue_saddle(w, m_dist[w], no_arrival());
       }
+      const double corner = double(m_mesh.corner_angle_at(h)), here = position;
+      position += corner;
       if(m_mesh.is_degenerate_face(Intrinsic_mesh::face(h))) return;
       // the part [from, to] of the face's corner at v (angles from the direction of h) in the
       // sector
       double from = 0, to = infinity;
       if(sector) {
-        const double position = double(m_mesh.angular_position(h));
-        const double after = double(m_mesh.angular_position(m_mesh.opposite(Intrinsic_mesh::prev(h))));
-        const double corner = (after > position ? after : total) - position;
-        double start = position - double(arrival);   // the corner is [start, start + corner] from the arrival
+        double start = here - from_arrival;   // the corner is [start, start + corner] from the arrival
         if(start < 0) start += total;
         from = corner; to = 0;
         for(double turn : {0., total}) {   // the sector [lo, hi], and once more a turn later
@@ -1660,7 +1674,7 @@ private:
 
   std::vector<double> m_dist;
   std::vector<Index> m_label;
-  std::vector<float> m_arrival;   // per saddle, see queue_saddle()
+  std::vector<Arrival> m_arrival;   // per saddle, see queue_saddle()
   std::vector<Index> m_touched_vertices;
   // Everything the propagation keeps per halfedge, in 10 bytes (with many
   // sources every halfedge's state is live: it is most of a run's memory).
