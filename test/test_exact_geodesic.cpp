@@ -80,6 +80,15 @@ const Mesh& cached_mesh(const std::string& name)
   return it->second;
 }
 
+// the intrinsic mesh of `m` with its edges' straight-line lengths
+void build_euclidean_intrinsic_mesh(const Mesh& m, SMGD::internal::Intrinsic_mesh& im)
+{
+  SMGD::internal::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
+                                       [&](Mesh::Halfedge_index h) {
+                                         return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+                                       }, im);
+}
+
 std::vector<vertex_descriptor> random_vertices(const Mesh& m, std::size_t n, unsigned seed,
                                                bool interior_only = false)
 {
@@ -843,10 +852,7 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
     const Mesh& m = cached_mesh(name);
     const double diag = bbox_diagonal(m);
     I::Intrinsic_mesh im;
-    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
-                            [&](Mesh::Halfedge_index h) {
-                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
-                            }, im);
+    build_euclidean_intrinsic_mesh(m, im);
     for(bool face_sources : {false, true}) {
       P reference(im), ich(im), batched(im), bucketed(im), wide(im);
       ich.set_algorithm(P::ICH);
@@ -891,10 +897,7 @@ TEST(Exact_geodesics, saddles_emit_only_into_their_shadow_sector)
     const Mesh& m = cached_mesh(name);
     const double diag = bbox_diagonal(m);
     I::Intrinsic_mesh im;
-    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
-                            [&](Mesh::Halfedge_index h) {
-                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
-                            }, im);
+    build_euclidean_intrinsic_mesh(m, im);
     // the angles the sectors use: each corner within 2e-5 of its arc cosine
     // (Intrinsic_mesh::approximate_angle(); the sectors' margin is 1e-3), and around an
     // interior saddle more than 2 pi
@@ -951,10 +954,7 @@ TEST(Exact_geodesics, pruned_target_runs_keep_the_target_distances)
   for(const char* name : {"armadillo", "mech-holes-shark", "handle"}) {
     const Mesh& m = cached_mesh(name);
     I::Intrinsic_mesh im;
-    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
-                            [&](Mesh::Halfedge_index h) {
-                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
-                            }, im);
+    build_euclidean_intrinsic_mesh(m, im);
     const std::vector<vertex_descriptor> sources = random_vertices(m, 12, 91);
     const std::vector<vertex_descriptor> centres = random_vertices(m, 60, 93);
     for(P::Algorithm a : {P::ICH, P::EDGE_BATCHED, P::BUCKETED}) {
@@ -1049,10 +1049,7 @@ TEST(Exact_geodesics, pillows_of_needles_and_caps_end_with_edge_distances)
     m.add_face(a, c, b);
     ASSERT_EQ(m.number_of_faces(), 2u);
     I::Intrinsic_mesh im;
-    I::build_intrinsic_mesh(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m),
-                            [&](Mesh::Halfedge_index h) {
-                              return std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
-                            }, im);
+    build_euclidean_intrinsic_mesh(m, im);
     const vertex_descriptor corner[3] = {a, b, c};
     for(P::Algorithm algorithm : {P::ICH, P::EDGE_BATCHED, P::BUCKETED}) {
       for(int s = 0; s < 3; ++s) {
