@@ -1076,13 +1076,13 @@ private:
 
   void emit_from_vertex(Index v, double d, Index label)
   {
-    // A shortest path through an interior saddle v leaves it at least pi away, on both sides,
-    // from the direction it came from (else cutting the corner at v would shorten it): with
-    // that direction known (m_arrival, an angular position around v), the faces whose corner at
-    // v lies outside that sector get no window.  Angles run counterclockwise around v from its
-    // first outgoing halfedge, in the order of for_each_outgoing().  (The margin, 1e-3, covers
-    // the approximation of the angles: 2e-5 a corner, at most 32 corners, and as much for the
-    // arrival; a saddle of more corners, or with a degenerate face, emits into all.)
+    // A shortest path through an interior saddle v leaves it at least pi away, on both sides, from
+    // the direction it came from (else cutting the corner at v would shorten it): with that
+    // direction known (m_arrival: an outgoing halfedge and the angle from it), the part of each
+    // face's corner at v outside that sector gets no window. Angles run counterclockwise around v
+    // from its first outgoing halfedge, in the order of for_each_outgoing(). (The margin, 1e-3,
+    // covers the approximation of the angles: 2e-5 a corner, at most 32 corners, and as much for
+    // the arrival; a saddle of more corners, or with a degenerate face, emits into all.)
     const Arrival arrival = m_arrival[v];
     bool sector = m_saddle_sectors && arrival.out != null_index && m_mesh.is_interior_saddle(v);
     double total = 0, from_arrival = 0;   // v's angle sum; the arrival's angle
