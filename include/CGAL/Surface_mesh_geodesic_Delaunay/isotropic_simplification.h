@@ -35,11 +35,13 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -411,28 +413,55 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // triangle) is the one reported if both fail, as when they ran one after the other.  The
   // index maps are initialised first, on this thread: for a Polyhedron_3 with ids that writes
   // the ids, which the two threads then only read.
+  // The same thread then builds the output optimisation's search trees on the input (the
+  // bounding-box hierarchy and the points for distance queries: about 60 ms on bunny00), while
+  // this one finishes the sampling and computes the first labelling on one thread; it is
+  // joined before the first evaluation, which runs on every thread.
   const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
   (void)CGAL::get_initialized_face_index_map(tm_in, np_in);
   (void)CGAL::get_initialized_halfedge_index_map(tm_in);
+  const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tm_in));
+  const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
   std::unique_ptr<Triangulation> triangulation;
   std::exception_ptr triangulation_failure;
   auto build_triangulation = [&]() {
     try { triangulation.reset(new Triangulation(tm_in, np_in)); }   // checks that the mesh is made of triangles
     catch(...) { triangulation_failure = std::current_exception(); }
   };
-  std::thread triangulation_builder;
-  if(threads > 1) triangulation_builder = std::thread(build_triangulation);
+  typedef internal::Projected_relaxation<TriangleMesh, Vpm, Gt> Relaxation;
+  std::unique_ptr<Relaxation> relaxation;
+  std::exception_ptr relaxation_failure;
+  auto build_relaxation = [&]() { relaxation.reset(new Relaxation(tm_in, vpm)); };
+  std::promise<void> triangulation_ready;
+  std::future<void> triangulation_built = triangulation_ready.get_future();
+  std::atomic<bool> abandoned(false);   // this thread failed: no search trees needed
+  std::thread helper;
+  if(threads > 1)
+    helper = std::thread([&]() {
+      build_triangulation();
+      triangulation_ready.set_value();
+      if(relaxation_steps == 0 || triangulation_failure || abandoned.load()) return;
+      try { build_relaxation(); } catch(...) { relaxation_failure = std::current_exception(); }
+    });
   else {
     build_triangulation();
     if(triangulation_failure) std::rethrow_exception(triangulation_failure);
   }
+  // (on every way out, the helper is joined first: a joinable std::thread must not be destroyed)
+  struct Helper_guard
+  {
+    std::thread& thread;
+    std::atomic<bool>& abandoned;
+    ~Helper_guard() { abandoned.store(true); if(thread.joinable()) thread.join(); }
+  } helper_guard{helper, abandoned};
   auto join_triangulation = [&]() {
-    if(triangulation_builder.joinable()) triangulation_builder.join();
-    if(triangulation_failure) std::rethrow_exception(triangulation_failure);
+    if(helper.joinable()) triangulation_built.wait();
+    if(triangulation_failure) {
+      abandoned.store(true);
+      std::rethrow_exception(triangulation_failure);
+    }
   };
-  const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tm_in));
-  const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
   std::vector<internal::Index> samples;
   internal::Vertex_rings rings;
   std::vector<vertex_descriptor> vertex_of(nv);
@@ -580,21 +609,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     return step;
   };
 
-  // The output optimisation's search trees on the input (about 20 ms on bunny00) are built on a
-  // second thread while the first labelling, which runs on one, is computed.
-  typedef internal::Projected_relaxation<TriangleMesh, Vpm, Gt> Relaxation;
-  std::unique_ptr<Relaxation> relaxation;
-  auto build_relaxation = [&]() { relaxation.reset(new Relaxation(tm_in, vpm)); };
   const auto t_initial = std::chrono::steady_clock::now();
-  if(relaxation_steps > 0 && threads > 1) {
-    std::exception_ptr failure;
-    std::thread builder([&]() { try { build_relaxation(); } catch(...) { failure = std::current_exception(); } });
-    try { relabel(); } catch(...) { builder.join(); throw; }
-    builder.join();
-    if(failure) std::rethrow_exception(failure);
-  } else {
-    relabel();
-  }
+  relabel();
+  if(helper.joinable()) helper.join();   // the search trees are built (or failed)
+  if(relaxation_failure) std::rethrow_exception(relaxation_failure);
   internal::Sample_evolution::Step step = evaluate();
   result.seconds_initial_triangulation = internal::seconds_since(t_initial);
   bool go_on = internal::call_visitor(visitor, result);

@@ -20,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -79,6 +80,7 @@ struct GD_soup_topology
   std::vector<std::size_t> edge_incidences;        // triangles per edge
   std::vector<bool> edge_manifold;                 // 1 incidence, or 2 of opposite directions
   std::vector<bool> vertex_used;                   // in some triangle
+  // (the next three: empty when the vertex links were not analysed, see gd_analyse_triangles())
   std::vector<bool> vertex_manifold;               // its link is one path or one cycle
   std::vector<std::vector<std::size_t> > rings;    // the link in order (when manifold)
   std::vector<bool> ring_closed;                   // the link is a cycle
@@ -96,59 +98,10 @@ struct GD_soup_topology
   }
 };
 
-// `face_edges` (optional) receives, per triangle, the index in `edges` of its edge from corner k
-// to corner k + 1.  Flat arrays and small sorts instead of maps (bunny00, 75K triangles: 0.1 s
-// before, with a std::map per vertex link).
-inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<GD_triangle>& tris,
-                                             std::vector<std::array<std::size_t, 3> >* face_edges = nullptr)
+// the vertex links of gd_analyse_triangles(): `vertex_manifold`, `rings`, `ring_closed`
+inline void analyse_vertex_links(std::size_t nv, const std::vector<GD_triangle>& tris, GD_soup_topology& r)
 {
-  GD_soup_topology r;
-  r.number_of_vertices = nv;
   const std::size_t nh = 3 * tris.size();
-  // directed halfedges grouped by their smaller vertex (a counting sort), each group sorted by
-  // (larger vertex, backward?, triangle, corner)
-  struct Half { std::size_t hi, backward, t, k; };
-  std::vector<std::size_t> group(nv + 1, 0);
-  for(const GD_triangle& t : tris)
-    for(int k = 0; k < 3; ++k) ++group[std::min(t[k], t[(k + 1) % 3]) + 1];
-  for(std::size_t v = 0; v < nv; ++v) group[v + 1] += group[v];
-  std::vector<Half> hs(nh);
-  {
-    std::vector<std::size_t> cursor(group.begin(), group.end() - 1);
-    for(std::size_t t = 0; t < tris.size(); ++t)
-      for(std::size_t k = 0; k < 3; ++k) {
-        const std::size_t a = tris[t][k], b = tris[t][(k + 1) % 3];
-        hs[cursor[std::min(a, b)]++] = Half{std::max(a, b), std::size_t(a > b), t, k};
-      }
-  }
-  if(face_edges) face_edges->assign(tris.size(), {{gd_none, gd_none, gd_none}});
-  std::vector<std::vector<std::size_t> > border_out(nv);  // border halfedges x -> y, by x
-  for(std::size_t lo = 0; lo < nv; ++lo) {
-    const auto first = hs.begin() + std::ptrdiff_t(group[lo]), last = hs.begin() + std::ptrdiff_t(group[lo + 1]);
-    std::sort(first, last, [](const Half& x, const Half& y) {
-      return std::tie(x.hi, x.backward, x.t, x.k) < std::tie(y.hi, y.backward, y.t, y.k);
-    });
-    for(std::size_t i = group[lo]; i < group[lo + 1];) {
-      std::size_t j = i;
-      std::size_t forward = 0, backward = 0;
-      while(j < group[lo + 1] && hs[j].hi == hs[i].hi) {
-        (hs[j].backward ? backward : forward)++;
-        if(face_edges) (*face_edges)[hs[j].t][hs[j].k] = r.edges.size();
-        ++j;
-      }
-      r.edges.push_back({{lo, hs[i].hi}});
-      r.edge_incidences.push_back(j - i);
-      r.edge_manifold.push_back((j - i == 1) || (forward == 1 && backward == 1));
-      if(j - i == 1) {
-        // the triangle has a -> b; the border halfedge is b -> a
-        const std::size_t a = hs[i].backward ? hs[i].hi : lo;
-        const std::size_t b = hs[i].backward ? lo : hs[i].hi;
-        border_out[b].push_back(a);
-      }
-      i = j;
-    }
-  }
-
   // vertex links: in (a, b, c), the link of a has the edge b -> c (flat, in triangle order)
   std::vector<std::size_t> link_begin(nv + 1, 0);
   for(const GD_triangle& t : tris)
@@ -160,7 +113,6 @@ inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<G
     for(const GD_triangle& t : tris)
       for(int k = 0; k < 3; ++k) link[cursor[t[k]]++] = std::make_pair(t[(k + 1) % 3], t[(k + 2) % 3]);
   }
-  r.vertex_used.assign(nv, false);
   r.vertex_manifold.assign(nv, true);
   r.rings.assign(nv, std::vector<std::size_t>());
   r.ring_closed.assign(nv, false);
@@ -169,7 +121,6 @@ inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<G
   for(std::size_t v = 0; v < nv; ++v) {
     const std::size_t n = link_begin[v + 1] - link_begin[v];
     if(n == 0) continue;
-    r.vertex_used[v] = true;
     const auto l_first = link.begin() + std::ptrdiff_t(link_begin[v]), l_last = l_first + std::ptrdiff_t(n);
     succ.assign(l_first, l_last);
     std::sort(succ.begin(), succ.end());
@@ -213,7 +164,73 @@ inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<G
       r.rings[v] = std::move(ring);
     }
   }
+}
 
+// `face_edges` (optional) receives, per triangle, the index in `edges` of its edge from corner k
+// to corner k + 1.  Flat arrays and small sorts instead of maps (bunny00, 75K triangles: 0.1 s
+// before, with a std::map per vertex link).  Without `vertex_links`, the vertex links are not
+// analysed: `vertex_manifold`, `rings` and `ring_closed` stay empty (the input mesh needs none
+// of them: bunny00, 37K vertices, 24 ms less, most of it first touches of fresh memory).
+inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<GD_triangle>& tris,
+                                             std::vector<std::array<std::size_t, 3> >* face_edges = nullptr,
+                                             bool vertex_links = true)
+{
+  GD_soup_topology r;
+  r.number_of_vertices = nv;
+  const std::size_t nh = 3 * tris.size();
+  // directed halfedges grouped by their smaller vertex (a counting sort), each group sorted by
+  // (larger vertex, backward?, triangle, corner); 12 bytes each, in 32-bit indices
+  if((std::max)(nv, tris.size()) > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw std::length_error("geodesic Delaunay combinatorics: more than 2^32 - 1 vertices or triangles");
+  struct Half { std::uint32_t hi, t; std::uint8_t backward, k; };
+  std::vector<std::size_t> group(nv + 1, 0);
+  for(const GD_triangle& t : tris)
+    for(int k = 0; k < 3; ++k) ++group[std::min(t[k], t[(k + 1) % 3]) + 1];
+  for(std::size_t v = 0; v < nv; ++v) group[v + 1] += group[v];
+  std::vector<Half> hs(nh);
+  {
+    std::vector<std::size_t> cursor(group.begin(), group.end() - 1);
+    for(std::size_t t = 0; t < tris.size(); ++t)
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::size_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+        hs[cursor[std::min(a, b)]++] = Half{std::uint32_t(std::max(a, b)), std::uint32_t(t), std::uint8_t(a > b), std::uint8_t(k)};
+      }
+  }
+  if(face_edges) face_edges->assign(tris.size(), {{gd_none, gd_none, gd_none}});
+  std::vector<std::vector<std::size_t> > border_out(nv);  // border halfedges x -> y, by x
+  r.edges.reserve(nh / 2 + 1);   // (a closed surface has nh / 2 edges)
+  r.edge_incidences.reserve(nh / 2 + 1);
+  r.edge_manifold.reserve(nh / 2 + 1);
+  for(std::size_t lo = 0; lo < nv; ++lo) {
+    const auto first = hs.begin() + std::ptrdiff_t(group[lo]), last = hs.begin() + std::ptrdiff_t(group[lo + 1]);
+    std::sort(first, last, [](const Half& x, const Half& y) {
+      return std::tie(x.hi, x.backward, x.t, x.k) < std::tie(y.hi, y.backward, y.t, y.k);
+    });
+    for(std::size_t i = group[lo]; i < group[lo + 1];) {
+      std::size_t j = i;
+      std::size_t forward = 0, backward = 0;
+      while(j < group[lo + 1] && hs[j].hi == hs[i].hi) {
+        (hs[j].backward ? backward : forward)++;
+        if(face_edges) (*face_edges)[hs[j].t][hs[j].k] = r.edges.size();
+        ++j;
+      }
+      r.edges.push_back({{lo, hs[i].hi}});
+      r.edge_incidences.push_back(j - i);
+      r.edge_manifold.push_back((j - i == 1) || (forward == 1 && backward == 1));
+      if(j - i == 1) {
+        // the triangle has a -> b; the border halfedge is b -> a
+        const std::size_t a = hs[i].backward ? hs[i].hi : lo;
+        const std::size_t b = hs[i].backward ? lo : hs[i].hi;
+        border_out[b].push_back(a);
+      }
+      i = j;
+    }
+  }
+
+  r.vertex_used.assign(nv, false);
+  for(const GD_triangle& t : tris)
+    for(int k = 0; k < 3; ++k) r.vertex_used[t[k]] = true;
+  if(vertex_links) analyse_vertex_links(nv, tris, r);
   // border loops
   std::vector<std::size_t> used_out(nv, 0);
   for(std::size_t x = 0; x < nv; ++x) {
@@ -267,7 +284,7 @@ struct GD_mesh
   {
     number_of_vertices = nv;
     faces = std::move(tris);
-    topology = gd_analyse_triangles(nv, faces, &face_edges);
+    topology = gd_analyse_triangles(nv, faces, &face_edges, false);   // (no vertex links)
     const std::size_t ne = topology.edges.size();
     edge_faces.assign(ne, {{gd_none, gd_none}});
     for(std::size_t f = 0; f < faces.size(); ++f)

@@ -204,6 +204,7 @@ public:
   Projected_relaxation(const TriangleMesh& tm_in, const InputVpm& vpm_in, double fidelity = 0.1)
     : m_tree(faces(tm_in).first, faces(tm_in).second, tm_in, vpm_in), m_fidelity(fidelity), m_tm(tm_in), m_vpm(vpm_in)
   {
+    m_tree.build();
     m_tree.accelerate_distance_queries();
   }
 
