@@ -14,6 +14,7 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Label_pair_counts.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
@@ -428,6 +429,58 @@ TEST(Labelling_from_runs, is_the_propagated_labelling_or_declines)
               "%zu radius runs, largest error %.3g, %zu labels differ\n", int(a.certified), a.radius_runs,
               a.largest_error, a.label_differences, int(b.certified), b.radius_runs, b.largest_error,
               b.label_differences);
+}
+
+// The Delaunay pairs of a labelling counted again only where labels changed
+// (Label_pair_counts) equal those of a full pass over the edges, through a run of labellings
+// like the evolution's: cells that grow at their borders, vertices left unlabelled, a change
+// of most vertices (counted from scratch), and back.
+TEST(Delaunay_pairs, counted_at_the_changed_vertices_equal_a_full_pass)
+{
+  for(const std::string& name : {std::string("elephant"), std::string("mech-holes-shark")}) {
+    const Mesh& m = cached_mesh(name);
+    const std::size_t nv = num_vertices(m);
+    const SMGD::internal::Vertex_rings rings = SMGD::internal::build_vertex_rings(
+      m, get(CGAL::vertex_index, m), nv, get(CGAL::vertex_point, m), K());
+    std::vector<vertex_descriptor> samples;
+    SMGD::farthest_point_vertex_samples(m, std::vector<vertex_descriptor>(), 200, std::back_inserter(samples), P::random_seed(5));
+    DT dt(m);
+    dt.set_samples(samples);
+    std::vector<std::size_t> label = SMGD::internal::Geodesic_Delaunay_labelling_access::labels(dt);
+    const std::size_t none = DT::no_sample();
+    auto full_pass = [&]() {
+      std::set<std::pair<std::size_t, std::size_t> > found;
+      for(auto e : edges(m)) {
+        std::size_t a = label[std::size_t(source(halfedge(e, m), m))], c = label[std::size_t(target(halfedge(e, m), m))];
+        if(a == c || a == none || c == none) continue;
+        found.emplace((std::min)(a, c), (std::max)(a, c));
+      }
+      return std::vector<std::pair<std::size_t, std::size_t> >(found.begin(), found.end());
+    };
+    SMGD::internal::Label_pair_counts counts;
+    std::vector<std::pair<std::size_t, std::size_t> > pairs;
+    CGAL::Random rnd(11);
+    for(int round = 0; round < 12; ++round) {
+      if(round == 6) {   // most vertices change: a count from scratch
+        for(std::size_t v = 0; v < nv; ++v)
+          if(rnd.get_int(0, 4) != 0) label[v] = std::size_t(rnd.get_int(0, int(samples.size())));
+      } else if(round > 0) {
+        // a vertex at a cell's border takes a neighbour's label; now and then one is unlabelled
+        // (`none`) or labelled again
+        for(int k = 0; k < int(nv) / 50; ++k) {
+          const std::size_t v = std::size_t(rnd.get_int(0, int(nv)));
+          const std::size_t r0 = rings.begin[v], r1 = rings.begin[v + 1];
+          if(r0 == r1) continue;
+          const std::size_t w = rings.ring[r0 + std::size_t(rnd.get_int(0, int(r1 - r0)))];
+          label[v] = rnd.get_int(0, 20) == 0 ? none : label[w];
+        }
+      }
+      counts.update(label, none, rings.begin, rings.ring, pairs);
+      const auto expected = full_pass();
+      ASSERT_EQ(pairs, expected) << name << ", labelling " << round;
+      if(round == 0) { EXPECT_GT(pairs.size(), 400u) << name; }   // 200 cells: about 3 pairs each
+    }
+  }
 }
 
 // The bound behind the runs that wait (Sample_evolution::least_score()): the least score of a

@@ -13,6 +13,7 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Geodesic_Delaunay_combinatorics.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Label_pair_counts.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Xin_Wang_propagation.h>
 
 #include <CGAL/assertions.h>
@@ -377,28 +378,14 @@ public:
   }
 
   // The Delaunay neighbour pairs (a < b) of a labelling (per vertex of the rings, its sample's
-  // index, or `no_label`): the labels at the two ends of a mesh edge, sorted, without repeats.
-  // By blocks of vertices over the threads, joined in block order.
+  // index, or `no_label`): the labels at the two ends of a mesh edge, sorted, without repeats
+  // (after the first, counted again only at the vertices whose label changed, see
+  // Label_pair_counts).
   void pairs_from_labels(const std::vector<std::size_t>& label, std::size_t no_label,
                          std::vector<std::pair<std::size_t, std::size_t> >& pairs)
   {
-    const std::size_t nv = m_rings.number_of_vertices(), blocks = 4 * m_threads;
-    std::vector<std::vector<std::pair<std::size_t, std::size_t> > > found(blocks);
-    for_each_in_parallel(blocks, [&](std::size_t b, Xin_Wang_propagation&) {
-      std::vector<std::pair<std::size_t, std::size_t> >& out = found[b];
-      for(std::size_t v = nv * b / blocks; v < nv * (b + 1) / blocks; ++v)
-        for(std::size_t k = m_rings.begin[v]; k < m_rings.begin[v + 1]; ++k) {
-          const std::size_t a = label[v], c = label[m_rings.ring[k]];
-          // (the edges around a vertex often join the same two cells: skip the repeats at once)
-          if(a < c && c != no_label && (out.empty() || out.back() != std::make_pair(a, c))) out.emplace_back(a, c);
-        }
-      std::sort(out.begin(), out.end());
-      out.erase(std::unique(out.begin(), out.end()), out.end());
-    });
-    pairs.clear();
-    for(const auto& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    CGAL_precondition(label.size() == m_rings.number_of_vertices());
+    m_pair_counts.update(label, no_label, m_rings.begin, m_rings.ring, pairs);
   }
 
   // the radius runs the last label_from_runs() did, or would have done when it declined for
@@ -859,6 +846,7 @@ private:
   std::vector<char> m_deferred;     // per sample: its run misses candidates it may not need (run_all())
   std::vector<char> m_extended;     // per sample: its last run was extend_run()
   std::size_t m_last_radius_runs = 0;
+  Label_pair_counts m_pair_counts;  // the Delaunay pairs of the last labelling (pairs_from_labels())
   const std::vector<std::size_t>& m_component;   // per vertex (gd_none: in no face)
   std::size_t m_number_of_components;
 };
