@@ -880,8 +880,9 @@ TEST(Exact_geodesics, all_propagation_schemes_agree)
   }
 }
 
-// A saddle vertex reached along a known direction puts windows only into the faces of its
-// shadow sector (Xin_Wang_propagation::set_saddle_sectors()): the distances are those of the
+// A saddle vertex reached along a known direction puts windows only over the part of its
+// opposite edges that its shadow sector sees (Xin_Wang_propagation::set_saddle_sectors()): faces
+// outside it get none, faces partly inside a trimmed one.  The distances are those of the
 // runs that emit into all its faces, with fewer windows.  Real meshes with many saddles, one
 // and 30 vertex sources, the default scheme and ICH.  Tolerance: close(), 1e-9 relative (the
 // two runs keep different windows, which may round a distance differently).
