@@ -414,7 +414,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // index maps are initialised first, on this thread: for a Polyhedron_3 with ids that writes
   // the ids, which the two threads then only read.
   // The same thread then builds the output optimisation's search trees on the input (the
-  // bounding-box hierarchy and the points for distance queries: about 60 ms on bunny00), while
+  // bounding-box hierarchy and the points for distance queries: about 70 ms on bunny00), while
   // this one finishes the sampling and computes the first labelling on one thread; it is
   // joined before the first evaluation, which runs on every thread.
   const auto vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);

@@ -170,7 +170,7 @@ inline void analyse_vertex_links(std::size_t nv, const std::vector<GD_triangle>&
 // to corner k + 1.  Flat arrays and small sorts instead of maps (bunny00, 75K triangles: 0.1 s
 // before, with a std::map per vertex link).  Without `vertex_links`, the vertex links are not
 // analysed: `vertex_manifold`, `rings` and `ring_closed` stay empty (the input mesh needs none
-// of them: bunny00, 37K vertices, 24 ms less, most of it first touches of fresh memory).
+// of them: bunny00, 37K vertices, 24 ms less).
 inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<GD_triangle>& tris,
                                              std::vector<std::array<std::size_t, 3> >* face_edges = nullptr,
                                              bool vertex_links = true)
@@ -231,6 +231,7 @@ inline GD_soup_topology gd_analyse_triangles(std::size_t nv, const std::vector<G
   for(const GD_triangle& t : tris)
     for(int k = 0; k < 3; ++k) r.vertex_used[t[k]] = true;
   if(vertex_links) analyse_vertex_links(nv, tris, r);
+
   // border loops
   std::vector<std::size_t> used_out(nv, 0);
   for(std::size_t x = 0; x < nv; ++x) {
