@@ -456,11 +456,8 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     ~Helper_guard() { abandoned.store(true); if(thread.joinable()) thread.join(); }
   } helper_guard{helper, abandoned};
   auto join_triangulation = [&]() {
-    if(helper.joinable()) triangulation_built.wait();
-    if(triangulation_failure) {
-      abandoned.store(true);
-      std::rethrow_exception(triangulation_failure);
-    }
+    if(helper.joinable()) triangulation_built.wait();   // (after a failure it builds no trees)
+    if(triangulation_failure) std::rethrow_exception(triangulation_failure);
   };
   std::vector<internal::Index> samples;
   internal::Vertex_rings rings;
