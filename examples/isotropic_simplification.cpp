@@ -190,14 +190,19 @@ int main(int argc, char** argv)
     std::printf("vertices=%zu faces=%zu iterations=%zu output_iteration=%zu max_deviation=%.6g mean_deviation=%.6g "
                 "samples_added_by_repair=%zu valid=%d time_s=%.4g sampling_s=%.4g initial_s=%.4g "
                 "labelling_s=%.4g candidates_s=%.4g repair_s=%.4g extraction_s=%.4g relaxation_s=%.4g "
-                "propagations=%zu reused=%zu flips=%zu border_slides=%zu fitted=%zu peak_moves=%zu labellings_from_runs=%zu\n",
+                "propagations=%zu reused=%zu flips=%zu border_slides=%zu fitted=%zu peak_moves=%zu labellings_from_runs=%zu "
+                "degenerate_faces=%zu self_intersecting=%d\n",
                 std::size_t(num_vertices(out)), std::size_t(num_faces(out)), r.iterations, r.output_iteration,
                 r.max_relative_deviation[r.output_iteration], r.mean_relative_deviation[r.output_iteration],
                 r.samples_added_by_repair,
                 int(r.valid), r.seconds_total, r.seconds_sampling, r.seconds_initial_triangulation,
                 r.seconds_labelling, r.seconds_candidates, r.seconds_repair, r.seconds_extraction,
                 r.seconds_relaxation, r.propagations, r.reused_propagations, r.flips, r.border_slides, r.fitted_vertices,
-                r.peak_moves, r.labellings_from_runs);
+                r.peak_moves, r.labellings_from_runs, r.degenerate_faces, int(r.self_intersecting));
+    if(r.self_intersecting && !quiet)
+      std::cerr << "isotropic_simplification: warning: the output self-intersects (" << r.degenerate_faces
+                << " degenerate faces; straight edges can cut through thin parts of the input: try more"
+                   " vertices)\n";
     return 0;
   } catch(const Usage_error& e) {
     std::cerr << "isotropic_simplification: " << e.what() << " (" << usage << ")\n";

@@ -23,6 +23,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
@@ -164,6 +165,7 @@ TEST_P(Simplified, keeps_the_topology_and_the_vertex_count)
   EXPECT_TRUE(CGAL::is_triangle_mesh(out));
   EXPECT_EQ(num_vertices(out), c.vertices + r.samples_added_by_repair);
   EXPECT_LE(r.samples_added_by_repair, c.vertices / 5) << "repair should be the exception";
+  EXPECT_EQ(r.self_intersecting, CGAL::Polygon_mesh_processing::does_self_intersect(out));
   EXPECT_EQ(component_topology(out), component_topology(m));
   for(auto v : vertices(out)) {
     const Point& p = out.point(v);
@@ -1057,6 +1059,28 @@ TEST(Output_optimisation, flips_that_cross_another_part_are_undone)
   EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
   EXPECT_EQ(component_topology(out), component_topology(m));
   EXPECT_GE(smgd_bench::shape_quality(out).q_min, 0.5);
+}
+
+// The output's own defects are reported, as CGAL's checks find them: anchor.off to 100 vertices
+// without the output optimisation self-intersects (straight edges through its thin parts), with
+// it the output does not.
+TEST(Output_report, self_intersections_and_degenerate_faces_as_CGAL_finds_them)
+{
+  const Mesh& m = cached_mesh("anchor");
+  for(std::size_t steps : {std::size_t(0), std::size_t(3)}) {
+    Mesh out;
+    const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(100).number_of_relaxation_steps(steps));
+    std::size_t degenerate = 0;
+    for(auto f : faces(out))
+      if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, out)) ++degenerate;
+    EXPECT_EQ(r.degenerate_faces, degenerate) << steps << " steps";
+    EXPECT_EQ(r.self_intersecting, CGAL::Polygon_mesh_processing::does_self_intersect(out)) << steps << " steps";
+    if(steps == 0) {
+      EXPECT_TRUE(r.self_intersecting) << "the case this test needs";
+    } else {
+      EXPECT_FALSE(r.self_intersecting);
+    }
+  }
 }
 
 // valence_3_flips(): a vertex put at the centroid of a triangle of a flat grid (a star of three

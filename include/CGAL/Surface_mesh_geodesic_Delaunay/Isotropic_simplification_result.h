@@ -69,6 +69,15 @@ struct Isotropic_simplification_result
   /// `true` if the output is the dual of a valid geodesic Voronoi diagram (closed-ball property,
   /// Euler characteristic and border loops of the input on every component)
   bool valid = false;
+  /// the number of faces of the output whose three points are collinear (zero area)
+  std::size_t degenerate_faces = 0;
+  /// `true` if two faces of the output intersect other than at a common edge or vertex, or a
+  /// face is degenerate (`CGAL::Polygon_mesh_processing::does_self_intersect()`).  The output
+  /// optimisation undoes the crossings that its own moves and flips make, but the straight
+  /// edges of the triangulation itself can cut through a thin part of the input (measured:
+  /// `anchor.off` to 100 vertices without output optimisation, `cheese.off` to 300 with it).
+  /// Reported, not repaired.
+  bool self_intersecting = false;
   /// `true` if the visitor stopped the evolution
   bool cancelled = false;
   /// the number of iterations whose new labelling was read from the candidates' bounded

@@ -29,6 +29,8 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -790,6 +792,17 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     }
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);
+  // the output's own defects, reported (see Isotropic_simplification_result::self_intersecting;
+  // bunny00 -> 2,000: 5 ms)
+  {
+    typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
+    Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
+                                       get_property_map(CGAL::vertex_point, tm_out));
+    const auto out_np = CGAL::parameters::vertex_point_map(out_vpm).geom_traits(Gt());
+    for(auto f : faces(tm_out))
+      if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, tm_out, out_np)) ++result.degenerate_faces;
+    result.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(tm_out, out_np);
+  }
   result.seconds_total = internal::seconds_since(t_start);
   return result;
 }
