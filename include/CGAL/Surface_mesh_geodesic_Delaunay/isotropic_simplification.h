@@ -28,6 +28,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/concept_checks.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/named_params_helpers.h>
 
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
@@ -798,7 +799,8 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
     Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
                                        get_property_map(CGAL::vertex_point, tm_out));
-    const auto out_np = CGAL::parameters::vertex_point_map(out_vpm).geom_traits(Gt());
+    typedef typename CGAL::Kernel_traits<typename boost::property_traits<Out_vpm>::value_type>::Kernel Out_kernel;
+    const auto out_np = CGAL::parameters::vertex_point_map(out_vpm).geom_traits(Out_kernel());
     for(auto f : faces(tm_out))
       if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, tm_out, out_np)) ++result.degenerate_faces;
     result.self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(tm_out, out_np);
