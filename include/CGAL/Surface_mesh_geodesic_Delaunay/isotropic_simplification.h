@@ -692,11 +692,11 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     dt.extract(tm_out, np_out);
   }
   result.seconds_extraction = internal::seconds_since(t_extract);
+  typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
+  Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
+                                     get_property_map(CGAL::vertex_point, tm_out));
   const auto t_relax = std::chrono::steady_clock::now();
   if(relaxation_steps > 0 && !faces(tm_out).empty()) {
-    typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
-    Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
-                                       get_property_map(CGAL::vertex_point, tm_out));
     if(!relaxation) build_relaxation();
     const Relaxation& r = *relaxation;
     // the output's border vertices on the input's border loops, which they may slide along
@@ -796,9 +796,6 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // the output's own defects, reported (see Isotropic_simplification_result::self_intersecting;
   // bunny00 -> 2,000: 5 ms)
   {
-    typedef typename CGAL::GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS_2>::type Out_vpm;
-    Out_vpm out_vpm = choose_parameter(get_parameter(np_out, CGAL::internal_np::vertex_point),
-                                       get_property_map(CGAL::vertex_point, tm_out));
     typedef typename CGAL::Kernel_traits<typename boost::property_traits<Out_vpm>::value_type>::Kernel Out_kernel;
     const auto out_np = CGAL::parameters::vertex_point_map(out_vpm).geom_traits(Out_kernel());
     for(auto f : faces(tm_out))

@@ -344,7 +344,6 @@ public:
           // 18 % faster)
           std::pair<Point, input_face> best_foot = m_tree.closest_point_and_primitive(old);
           for(int it = 0; it < 24 && step > 0.005 * mean_edge; ++it) {
-            Point trial_best = best;
             std::pair<Point, input_face> trial_foot = best_foot;
             double trial_score = best_score;
             for(int k = 0; k < 8; ++k) {
@@ -352,9 +351,9 @@ public:
               const std::pair<Point, input_face> foot =
                 closest_point_and_face(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2), best_foot);
               const double s = score(foot.first);
-              if(s > trial_score) { trial_score = s; trial_best = foot.first; trial_foot = foot; }
+              if(s > trial_score) { trial_score = s; trial_foot = foot; }
             }
-            if(trial_score > best_score) { best_score = trial_score; best = trial_best; best_foot = trial_foot; }
+            if(trial_score > best_score) { best_score = trial_score; best_foot = trial_foot; best = best_foot.first; }
             else step *= 0.5;
           }
           if(!(best_score > start + 1e-4)) continue;
