@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_geodesic_Delaunay/isotropic_simplification.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Best_iterate.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Label_pair_counts.h>
+#include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Spatial_renumbering.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/geodesic_sampling.h>
 
@@ -32,14 +33,18 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <boost/property_map/function_property_map.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -1134,6 +1139,95 @@ TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not
   EXPECT_NEAR(worst_around(tip, c), 1., 1e-9);
   auto on_tip = [](const Point&) { return 0.; };
   EXPECT_EQ(SMGD::internal::valence_3_flips(tip, get(CGAL::vertex_point, tip), K(), on_tip), 0u);
+}
+
+// The internal renumbering (faces along a Morton curve, vertices by first use) is a permutation of
+// the faces and of the vertices, and it brings the two ends of an edge near in index: measured by
+// the share of the edges whose ends are at most 1 % of the vertex count apart (for the faces, the
+// two faces of an edge), against the file's own order and against a random permutation (where
+// it is about 2 %).  Measured: armadillo (a scan, in a local order already) vertices 0.33 in file
+// order, 0.92 renumbered, faces 0.28 and 0.96; mech-holes-shark 0.43 and 0.84, faces 0.90 and
+// 0.90; 0.019 shuffled; the same from the shuffled order.  (With the faces sorted by the low half
+// of the codes only, armadillo gives 0.17 and 0.22: the test fails.)
+TEST(Spatial_renumbering, is_a_permutation_that_brings_the_ends_of_edges_together)
+{
+  for(const std::string name : {"armadillo", "mech-holes-shark"}) {
+    SCOPED_TRACE(name);
+    const Mesh& m = cached_mesh(name);
+    const std::size_t nv = num_vertices(m), nf = num_faces(m);
+    // the same mesh through index maps in a random order
+    std::vector<std::size_t> vertex_order(nv), face_order(nf);
+    std::iota(vertex_order.begin(), vertex_order.end(), std::size_t(0));
+    std::iota(face_order.begin(), face_order.end(), std::size_t(0));
+    std::mt19937 rnd(7);
+    std::shuffle(vertex_order.begin(), vertex_order.end(), rnd);
+    std::shuffle(face_order.begin(), face_order.end(), rnd);
+    auto shuffled_vim = boost::make_function_property_map<vertex_descriptor, std::size_t>(
+      [&](vertex_descriptor v) { return vertex_order[std::size_t(v)]; });
+    auto shuffled_fim = boost::make_function_property_map<Mesh::Face_index, std::size_t>(
+      [&](Mesh::Face_index f) { return face_order[std::size_t(f)]; });
+    // the share of the edges whose ends' indices (index_of) are at most 1 % of the vertices apart,
+    // and of the interior edges whose two faces' indices are at most 1 % of the faces apart
+    auto vertex_share = [&](auto index_of) {
+      std::size_t near = 0;
+      for(auto e : edges(m)) {
+        const auto h = halfedge(e, m);
+        if(std::abs(double(index_of(source(h, m))) - double(index_of(target(h, m)))) <= 0.01 * double(nv)) ++near;
+      }
+      return double(near) / double(num_edges(m));
+    };
+    auto face_share = [&](auto index_of) {
+      std::size_t near = 0, interior = 0;
+      for(auto e : edges(m)) {
+        const auto h = halfedge(e, m);
+        if(is_border_edge(h, m)) continue;
+        ++interior;
+        if(std::abs(double(index_of(face(h, m))) - double(index_of(face(opposite(h, m), m)))) <= 0.01 * double(nf)) ++near;
+      }
+      return double(near) / double(interior);
+    };
+    auto is_permutation = [](const std::vector<SMGD::internal::Index>& rank) {
+      std::vector<char> seen(rank.size(), 0);
+      for(SMGD::internal::Index r : rank) {
+        if(r >= rank.size() || seen[r]) return false;
+        seen[r] = 1;
+      }
+      return true;
+    };
+    const double file_share = vertex_share([](vertex_descriptor v) { return std::size_t(v); });
+    const double shuffled_share = vertex_share([&](vertex_descriptor v) { return vertex_order[std::size_t(v)]; });
+    EXPECT_LT(shuffled_share, 0.05);
+    const auto in_file_order = SMGD::internal::spatial_renumbering(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m), m.points());
+    const auto from_shuffled = SMGD::internal::spatial_renumbering(m, shuffled_vim, shuffled_fim, m.points());
+    for(const auto* r : {&in_file_order, &from_shuffled}) {
+      ASSERT_EQ(r->vertex_rank.size(), nv);
+      ASSERT_EQ(r->face_rank.size(), nf);
+      EXPECT_TRUE(is_permutation(r->vertex_rank));
+      EXPECT_TRUE(is_permutation(r->face_rank));
+    }
+    const double renumbered_share = vertex_share([&](vertex_descriptor v) { return in_file_order.vertex_rank[std::size_t(v)]; });
+    const double from_shuffled_share = vertex_share([&](vertex_descriptor v) {
+      return from_shuffled.vertex_rank[vertex_order[std::size_t(v)]]; });
+    const double faces_file_share = face_share([](Mesh::Face_index f) { return std::size_t(f); });
+    const double faces_renumbered_share = face_share([&](Mesh::Face_index f) { return in_file_order.face_rank[std::size_t(f)]; });
+    const double faces_from_shuffled_share = face_share([&](Mesh::Face_index f) {
+      return from_shuffled.face_rank[face_order[std::size_t(f)]]; });
+    std::printf("%s, edges with near ends: vertices %.3f in file order, %.3f shuffled, %.3f renumbered, %.3f renumbered "
+                "from shuffled; faces %.3f in file order, %.3f renumbered, %.3f from shuffled\n", name.c_str(), file_share,
+                shuffled_share, renumbered_share, from_shuffled_share, faces_file_share, faces_renumbered_share,
+                faces_from_shuffled_share);
+    EXPECT_GT(renumbered_share, 0.8);
+    EXPECT_GT(from_shuffled_share, 0.8);
+    EXPECT_GE(renumbered_share, file_share);
+    EXPECT_GT(faces_renumbered_share, 0.8);
+    EXPECT_GT(faces_from_shuffled_share, 0.8);
+  }
+  // an index out of range is refused with a message
+  const Mesh& m = cached_mesh("armadillo");
+  auto out_of_range = boost::make_function_property_map<vertex_descriptor, std::size_t>(
+    [&](vertex_descriptor v) { return std::size_t(v) + 1; });
+  EXPECT_THROW(SMGD::internal::spatial_renumbering(m, out_of_range, get(CGAL::face_index, m), m.points()),
+               std::invalid_argument);
 }
 
 } // namespace
