@@ -423,7 +423,7 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   // joined before the first evaluation, which runs on every thread.
   // Internally, vertices and faces are renumbered along a space-filling curve (see
   // Spatial_renumbering): the evolution's bounded runs then read nearby memory.  Armadillo after
-  // one Loop subdivision -> 2,500: iterations -12 %.  Every index below is a renumbered one; the
+  // one Loop subdivision -> 2,500: iterations -9 %.  Every index below is a renumbered one; the
   // results go out by descriptor.
   const auto input_vim = CGAL::get_initialized_vertex_index_map(tm_in, np_in);
   const auto input_fim = CGAL::get_initialized_face_index_map(tm_in, np_in);
