@@ -1145,7 +1145,7 @@ TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not
 // the faces and of the vertices, and it brings the two ends of an edge near in index: measured by
 // the share of the edges whose ends are at most 1 % of the vertex count apart (for the faces, the
 // two faces of an edge), against the file's own order and against a random permutation (where
-// it is about 2 %).  Measured: armadillo (a scan, in a local order already) vertices 0.33 in file
+// it is about 2 %).  Measured: armadillo (a scan's order, partly local) vertices 0.33 in file
 // order, 0.92 renumbered, faces 0.28 and 0.96; mech-holes-shark 0.43 and 0.84, faces 0.90 and
 // 0.90; 0.019 shuffled; the same from the shuffled order.  (With the faces sorted by the low half
 // of the codes only, armadillo gives 0.17 and 0.22: the test fails.)
@@ -1222,12 +1222,45 @@ TEST(Spatial_renumbering, is_a_permutation_that_brings_the_ends_of_edges_togethe
     EXPECT_GT(faces_renumbered_share, 0.8);
     EXPECT_GT(faces_from_shuffled_share, 0.8);
   }
-  // an index out of range is refused with a message
+  // an index out of range is refused (std::invalid_argument)
   const Mesh& m = cached_mesh("armadillo");
   auto out_of_range = boost::make_function_property_map<vertex_descriptor, std::size_t>(
     [&](vertex_descriptor v) { return std::size_t(v) + 1; });
   EXPECT_THROW(SMGD::internal::spatial_renumbering(m, out_of_range, get(CGAL::face_index, m), m.points()),
                std::invalid_argument);
+}
+
+// The caller's index maps, composed with the renumbering inside: with both maps reversed and the
+// same initial samples, the simplification is valid and starts from the same deviations, up to
+// rounding (the internal order differs within the curve's cells, so the runs' sums may round
+// otherwise; the exact distances agree to ~1e-15).  (Without given samples the seed's draw
+// follows the caller's vertex indices, so the samples would differ.)
+TEST(Spatial_renumbering, the_callers_index_maps_are_composed_with_it)
+{
+  const Mesh& m = cached_mesh("elephant");
+  const std::size_t nv = num_vertices(m), nf = num_faces(m);
+  auto reversed_vim = boost::make_function_property_map<vertex_descriptor, std::size_t>(
+    [nv](vertex_descriptor v) { return nv - 1 - std::size_t(v); });
+  auto reversed_fim = boost::make_function_property_map<Mesh::Face_index, std::size_t>(
+    [nf](Mesh::Face_index f) { return nf - 1 - std::size_t(f); });
+  std::vector<vertex_descriptor> start;
+  for(vertex_descriptor v : vertices(m))
+    if(std::size_t(v) % 9 == 0) start.push_back(v);
+  Mesh own, reversed;
+  const SMGD::Isotropic_simplification_result a = SMGD::isotropic_simplification(m, own, P::initial_samples(start));
+  const SMGD::Isotropic_simplification_result b = SMGD::isotropic_simplification(
+    m, reversed, P::initial_samples(start).vertex_index_map(reversed_vim).face_index_map(reversed_fim));
+  EXPECT_TRUE(a.valid);
+  EXPECT_TRUE(b.valid);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(reversed));
+  EXPECT_GE(num_vertices(reversed), start.size());
+  ASSERT_FALSE(a.max_relative_deviation.empty());
+  ASSERT_FALSE(b.max_relative_deviation.empty());
+  EXPECT_NEAR(b.max_relative_deviation.front(), a.max_relative_deviation.front(), 1e-9);
+  EXPECT_NEAR(b.mean_relative_deviation.front(), a.mean_relative_deviation.front(), 1e-9);
+  std::printf("own maps: %zu vertices, deviation %.6f -> %.6f; reversed: %zu vertices, %.6f -> %.6f\n",
+              std::size_t(num_vertices(own)), a.max_relative_deviation.front(), a.max_relative_deviation.back(),
+              std::size_t(num_vertices(reversed)), b.max_relative_deviation.front(), b.max_relative_deviation.back());
 }
 
 } // namespace

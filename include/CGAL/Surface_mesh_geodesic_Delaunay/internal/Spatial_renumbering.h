@@ -29,8 +29,8 @@ namespace internal {
 /// memory: faces along a Morton (Z-order) curve through their centroids, vertices in the order
 /// the faces first use them (vertices of no face last, in their old order).  The propagation's
 /// bounded runs read the halfedges and vertices of a small disk; in the order a Loop
-/// subdivision leaves (the new vertices and faces appended apart from their neighbours) every
-/// step of a run is a cache miss.  `vertex_rank[i]` is the new index of vertex `i` of the old
+/// subdivision leaves (the new vertices and faces appended apart from their neighbours) most
+/// steps of a run miss the cache.  `vertex_rank[i]` is the new index of vertex `i` of the old
 /// numbering, `face_rank[f]` that of face `f`.
 struct Spatial_renumbering
 {
