@@ -1197,8 +1197,10 @@ TEST(Spatial_renumbering, is_a_permutation_that_brings_the_ends_of_edges_togethe
     const double file_share = vertex_share([](vertex_descriptor v) { return std::size_t(v); });
     const double shuffled_share = vertex_share([&](vertex_descriptor v) { return vertex_order[std::size_t(v)]; });
     EXPECT_LT(shuffled_share, 0.05);
-    const auto in_file_order = SMGD::internal::spatial_renumbering(m, get(CGAL::vertex_index, m), get(CGAL::face_index, m), m.points());
-    const auto from_shuffled = SMGD::internal::spatial_renumbering(m, shuffled_vim, shuffled_fim, m.points());
+    const auto in_file_order = SMGD::internal::spatial_renumbering(
+      m, get(CGAL::vertex_index, m), get(CGAL::face_index, m), SMGD::internal::vertex_points(m, get(CGAL::vertex_index, m), nv, m.points()));
+    const auto from_shuffled = SMGD::internal::spatial_renumbering(
+      m, shuffled_vim, shuffled_fim, SMGD::internal::vertex_points(m, shuffled_vim, nv, m.points()));
     for(const auto* r : {&in_file_order, &from_shuffled}) {
       ASSERT_EQ(r->vertex_rank.size(), nv);
       ASSERT_EQ(r->face_rank.size(), nf);
@@ -1226,8 +1228,10 @@ TEST(Spatial_renumbering, is_a_permutation_that_brings_the_ends_of_edges_togethe
   const Mesh& m = cached_mesh("armadillo");
   auto out_of_range = boost::make_function_property_map<vertex_descriptor, std::size_t>(
     [&](vertex_descriptor v) { return std::size_t(v) + 1; });
-  EXPECT_THROW(SMGD::internal::spatial_renumbering(m, out_of_range, get(CGAL::face_index, m), m.points()),
+  EXPECT_THROW(SMGD::internal::spatial_renumbering(m, out_of_range, get(CGAL::face_index, m),
+                                                  std::vector<double>(3 * num_vertices(m), 0.)),
                std::invalid_argument);
+  EXPECT_THROW(SMGD::internal::vertex_points(m, out_of_range, num_vertices(m), m.points()), std::invalid_argument);
 }
 
 // The caller's index maps, composed with the renumbering inside: with both maps reversed and the

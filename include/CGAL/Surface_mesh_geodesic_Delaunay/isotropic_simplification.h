@@ -146,6 +146,7 @@ std::vector<double> vertex_points(const TriangleMesh& tm, const VertexIndexMap& 
   for(auto v : vertices(tm)) {
     const auto& p = get(vpm, v);
     const std::size_t i = std::size_t(get(vim, v));
+    if(i >= nv) throw std::invalid_argument("vertex index map is not in [0, num_vertices)");
     point[3 * i] = CGAL::to_double(p.x());
     point[3 * i + 1] = CGAL::to_double(p.y());
     point[3 * i + 2] = CGAL::to_double(p.z());
@@ -431,7 +432,8 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
   const Vpm vpm = choose_parameter(get_parameter(np_in, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm_in));
   const Gt gt = choose_parameter<Gt>(get_parameter(np_in, CGAL::internal_np::geom_traits));
-  const internal::Spatial_renumbering renumbering = internal::spatial_renumbering(tm_in, input_vim, input_fim, vpm);
+  const internal::Spatial_renumbering renumbering =
+    internal::spatial_renumbering(tm_in, input_vim, input_fim, internal::vertex_points(tm_in, input_vim, nv, vpm));
   const internal::Renumbered_index_map<std::remove_const_t<decltype(input_vim)> > vim(input_vim, renumbering.vertex_rank);
   const internal::Renumbered_index_map<std::remove_const_t<decltype(input_fim)> > fim(input_fim, renumbering.face_rank);
   const auto np_renumbered = np_in.vertex_index_map(vim).face_index_map(fim);

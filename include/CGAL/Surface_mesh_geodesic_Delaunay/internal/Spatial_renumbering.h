@@ -10,7 +10,6 @@
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Intrinsic_mesh.h>
 
-#include <CGAL/number_utils.h>
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -61,32 +60,27 @@ private:
   const std::vector<Index>* m_rank;
 };
 
-/// The renumbering of `tm` (faces and vertices indexed by `fim` and `vim`, positions `vpm`).
+/// The renumbering of `tm` (faces and vertices indexed by `fim` and `vim`), from `point`: x y z
+/// by vertex index (as `vertex_points()` of isotropic_simplification.h gives them).
 /// The grid of the curve has 2^10 cells a side over the bounding box: finer than the faces of
 /// any mesh up to millions of them, and its 30-bit codes sort in two counting passes.
 /// \throws std::invalid_argument if an index map gives an index out of range
-template <class TriangleMesh, class VertexIndexMap, class FaceIndexMap, class VertexPointMap>
+template <class TriangleMesh, class VertexIndexMap, class FaceIndexMap>
 Spatial_renumbering spatial_renumbering(const TriangleMesh& tm, VertexIndexMap vim, FaceIndexMap fim,
-                                        VertexPointMap vpm)
+                                        const std::vector<double>& point)
 {
   const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
   if(nv >= std::size_t(null_index) || nf >= std::size_t(null_index))
     throw std::length_error("spatial renumbering: too many vertices or faces for 32-bit indices");
+  if(point.size() != 3 * nv) throw std::invalid_argument("spatial renumbering: one point a vertex is needed");
   Spatial_renumbering r;
-  std::vector<double> point(3 * nv, 0.);
   double lo[3], hi[3];
   for(int k = 0; k < 3; ++k) { lo[k] = std::numeric_limits<double>::infinity(); hi[k] = -lo[k]; }
-  for(auto v : vertices(tm)) {
-    const std::size_t i = std::size_t(get(vim, v));
-    if(i >= nv) throw std::invalid_argument("vertex index map is not in [0, num_vertices)");
-    const auto& p = get(vpm, v);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  for(std::size_t i = 0; i < nv; ++i)
     for(int k = 0; k < 3; ++k) {
-      point[3 * i + k] = c[k];
-      lo[k] = (std::min)(lo[k], c[k]);
-      hi[k] = (std::max)(hi[k], c[k]);
+      lo[k] = (std::min)(lo[k], point[3 * i + k]);
+      hi[k] = (std::max)(hi[k], point[3 * i + k]);
     }
-  }
   double scale[3];
   for(int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 1023.999 / (hi[k] - lo[k]) : 0.;
   // 10 bits of each coordinate, interleaved
@@ -107,6 +101,7 @@ Spatial_renumbering spatial_renumbering(const TriangleMesh& tm, VertexIndexMap v
     double c[3] = {0., 0., 0.};
     for(int j = 0; j < 3; ++j, h = next(h, tm)) {   // (a face of more corners is refused later)
       const std::size_t i = std::size_t(get(vim, source(h, tm)));
+      if(i >= nv) throw std::invalid_argument("vertex index map is not in [0, num_vertices)");
       corner[3 * fi + j] = Index(i);
       for(int k = 0; k < 3; ++k) c[k] += point[3 * i + k];
     }
