@@ -135,8 +135,9 @@ public:
   std::size_t number_of_faces() const { return m_he.size() / 3; }
   std::size_t number_of_halfedges() const { return m_he.size(); }
 
-  static Index next(Index h) { return (h % 3 == 2) ? h - 2 : h + 1; }
-  static Index prev(Index h) { return (h % 3 == 0) ? h + 2 : h - 1; }
+  // (arithmetic, not a test: in the propagation's hot loops the test mispredicted)
+  static Index next(Index h) { return h + 1 - 3 * Index(h % 3 == 2); }
+  static Index prev(Index h) { return h - 1 + 3 * Index(h % 3 == 0); }
   static Index face(Index h) { return h / 3; }
   static Index halfedge(Index f, int i) { return 3 * f + Index(i); }
 

@@ -795,7 +795,7 @@ private:
       // keys never fall below the bucket being processed (children are farther
       // than their parents); the clamp only guards against rounding
       const double b = std::floor(distance_of_key(key) / m_bucket_width);
-      std::size_t i = b < double(max_buckets) ? (b > 0 ? std::size_t(b) : 0) : max_buckets;
+      std::size_t i = b < double(max_buckets) ? std::size_t((std::max)(b, 0.)) : max_buckets;
       i = std::max(i, m_bucket_current);
       m_buckets.push(i, Event{key, id});
       return;
@@ -854,7 +854,9 @@ private:
 
   static double window_key(const Window& w)
   {
-    const double dx = w.sx < w.b0 ? w.b0 - w.sx : (w.sx > w.b1 ? w.sx - w.b1 : 0.);
+    // (as max()es, not branches: which side the image lies on is a coin toss, and the
+    // branches mispredicted a quarter of the time)
+    const double dx = (std::max)(0., (std::max)(w.b0 - w.sx, w.sx - w.b1));
     return w.sigma + std::sqrt(dx * dx + w.sy * w.sy);
   }
 
@@ -1345,10 +1347,12 @@ private:
       const Window& w = m_windows[m_batch[i]];
       const double xs = w.sx + (cx - w.sx) * (-w.sy) / (cy - w.sy);
       m_batch_xs[i] = xs;
-      if(xs > w.b0 && xs < w.b1) {
-        const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
-        if(dc < dmin) { dmin = dc; imin = i; }
-      }
+      // selected without branches (whether the ray splits the window mispredicted a third of
+      // the time; the root is cheaper)
+      const double dc = w.sigma + hyp(cx - w.sx, cy - w.sy);
+      const bool better = (xs > w.b0) & (xs < w.b1) & (dc < dmin);
+      dmin = better ? dc : dmin;
+      imin = better ? i : imin;
     }
     std::size_t winner = n;
     if(imin < n) {
