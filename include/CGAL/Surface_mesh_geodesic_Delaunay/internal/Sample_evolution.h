@@ -826,10 +826,18 @@ private:
   // exact distance from sample j's vertex to v (+infinity if j's run did not settle v)
   double lookup(std::size_t j, Index v) const
   {
+    // a binary search whose halving is a selection, not a branch (std::lower_bound's
+    // branch mispredicted every other step; the vertices of a run are distinct and sorted)
     const auto& s = m_cache[j].settled;
-    auto it = std::lower_bound(s.begin(), s.end(), std::make_pair(v, -std::numeric_limits<double>::infinity()));
-    if(it == s.end() || it->first != v) return std::numeric_limits<double>::infinity();
-    return it->second;
+    std::size_t n = s.size();
+    if(n == 0) return std::numeric_limits<double>::infinity();
+    const std::pair<Index, double>* base = s.data();
+    while(n > 1) {
+      const std::size_t half = n / 2;
+      base = base[half].first <= v ? base + half : base;
+      n -= half;
+    }
+    return base->first == v ? base->second : std::numeric_limits<double>::infinity();
   }
 
   const Intrinsic_mesh& m_mesh;
