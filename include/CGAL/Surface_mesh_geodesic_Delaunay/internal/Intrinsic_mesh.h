@@ -135,9 +135,10 @@ public:
   std::size_t number_of_faces() const { return m_he.size() / 3; }
   std::size_t number_of_halfedges() const { return m_he.size(); }
 
-  // (arithmetic, not a test: in the propagation's hot loops the test mispredicted)
-  static Index next(Index h) { return h + 1 - 3 * Index(h % 3 == 2); }
-  static Index prev(Index h) { return h - 1 + 3 * Index(h % 3 == 0); }
+  // (computed without a test, which cachegrind found mispredicted in the propagation's loops;
+  // GCC turns `h - 1 + 3 * (h % 3 == 0)` back into a branch.  Alone, no measurable change)
+  static Index next(Index h) { return h - h % 3 + (h + 1) % 3; }
+  static Index prev(Index h) { return h - h % 3 + (h + 2) % 3; }
   static Index face(Index h) { return h / 3; }
   static Index halfedge(Index f, int i) { return 3 * f + Index(i); }
 
