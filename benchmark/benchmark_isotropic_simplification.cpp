@@ -29,7 +29,8 @@
 //     (GarlandHeckbert_plane_policies: 5.5's GarlandHeckbert_policies is a deprecated alias of
 //     it), both stopped by Count_stop_predicate at the edge count of the target vertex count
 //     (Euler: 3 edges per interior collapse; re-run with a corrected count if the vertex count
-//     is off).  The figures are those of mesh_quality.h.  "time" is the median of the final run
+//     is off).  The figures are those of mesh_quality.h (the Hausdorff distance certified to
+//     within 0.01 % of the diagonal; until 2026-12-25 sampled, which can miss the farthest point).  "time" is the median of the final run
 //     (SMGD_BENCHMARK_REPEATS, default 3; ours runs once when a run takes over 5 s); "time incl.
 //     tuning" adds the tuning runs of the reference (one run each).  CGAL's functions run on one
 //     thread, ours on T.
@@ -362,7 +363,8 @@ void table_b(int threads, std::size_t iterations, std::size_t repeats, unsigned 
 
   std::cout << "\n== (b) quality at equal vertex count against CGAL " << CGAL_VERSION_STR << " ==  (time: median of "
             << repeats << " runs of the final run, 1 when it takes over 5 s; ours with " << threads << " threads, CGAL one thread;"
-            << " isotropic remeshing: " << remeshing_iterations << " iterations)\n";
+            << " isotropic remeshing: " << remeshing_iterations << " iterations; Hausdorff certified to within 0.01 % of the"
+            << " diagonal)\n";
   std::vector<std::string> summary;
   for(const Row& row : rows) {
     const std::string label = row.mesh + " -> " + with_thousands(row.target);
@@ -454,6 +456,7 @@ void hausdorff_study()
     for(unsigned seed : {1u, 2u})
       header.push_back(std::to_string(n / 1000) + "K s" + std::to_string(seed));
   header.push_back("time at 200K");
+  header.push_back("certified");   // to within 0.01 % (mesh_quality.h's default)
   smgd_bench::Table table(header);
   for(const Row& row : rows) {
     Mesh input;
@@ -490,6 +493,12 @@ void hausdorff_study()
           cells.push_back(v.str());
         }
       cells.push_back(smgd_bench::format_seconds(seconds_200k));
+      {
+        std::ostringstream v;
+        v << std::setprecision(4)
+          << 100. * smgd_bench::certified_symmetric_Hausdorff_distance(output.second, input, 1e-4 * diagonal) / diagonal;
+        cells.push_back(v.str());
+      }
       table.add_row(cells);
       std::cerr << row.mesh << " " << output.first << " done\n";
     }

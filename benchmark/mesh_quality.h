@@ -26,8 +26,9 @@
 //   - the percentage of *interior* vertices (not on a border) of valence 6; border vertices
 //     are left out (their regular valence is 4);
 //   - the symmetric Hausdorff distance to the input, in % of the diagonal of the input's
-//     bounding box, from CGAL::Polygon_mesh_processing::approximate_symmetric_Hausdorff_distance
-//     (sequential) with the sampling of `Hausdorff_sampling` (below);
+//     bounding box: by default certified to within `Hausdorff_sampling::certified_error`
+//     times that diagonal (CGAL::Polygon_mesh_processing::bounded_error_symmetric_Hausdorff_
+//     distance, sequential; 0.01 % by default), else sampled (below);
 //   - the topology (`Topology`): valid halfedge structure, triangles only, no non-manifold
 //     vertex, connected components, Euler characteristic V - E + F, border loops; compared
 //     with the input's (`same_topology_as_input`, `topology_note`).
@@ -42,6 +43,10 @@
 // isotropic remeshing 0.925-0.961 %), so two significant digits, the second within +-2; after an
 // edge collapse it does not move at all (the farthest point is an input vertex, always sampled).
 // 200,000 face points cost 1-3 s per symmetric distance on these meshes.
+// But on stanford-bunny -> 5,000 (ours, 2026-12-25) seeds 1-4 gave 0.295, 0.339, 0.350 and
+// 0.327 %, and the certified value is 0.360 %: the farthest point lies inside a face of the
+// output, which 20 random points a face can miss.  Hence the certified default, which costs
+// about the same (1.0-1.9 s on these meshes at 0.01 %).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -206,6 +211,9 @@ struct Hausdorff_sampling
   std::size_t points_on_faces = 200000;
   std::size_t points_on_edges = 50000;
   unsigned int random_seed = 1;
+  /// > 0: `mesh_quality()` gives the certified distance, to within this fraction of the
+  /// input's bounding-box diagonal, instead of the sampled one
+  double certified_error = 1e-4;
 };
 
 /// the symmetric Hausdorff distance between `a` and `b` (absolute, in the meshes' units)
@@ -224,6 +232,12 @@ inline double symmetric_Hausdorff_distance(const Quality_mesh& a, const Quality_
     CGAL::parameters::number_of_points_on_faces(sampling.points_on_faces)
       .number_of_points_on_edges(sampling.points_on_edges)
       .random_seed(sampling.random_seed + 1));
+}
+
+/// the symmetric Hausdorff distance between `a` and `b` to within `error_bound` (absolute)
+inline double certified_symmetric_Hausdorff_distance(const Quality_mesh& a, const Quality_mesh& b, double error_bound)
+{
+  return CGAL::Polygon_mesh_processing::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(a, b, error_bound);
 }
 
 /// the length of the diagonal of the bounding box of `m`
@@ -345,8 +359,10 @@ inline Mesh_quality mesh_quality(const Quality_mesh& output, const Quality_mesh&
                              q.topology.border_loops == q.input_topology.border_loops;
   if(output.number_of_faces() > 0 && input.number_of_faces() > 0 && q.topology.triangles_only)
   {
-    q.hausdorff = symmetric_Hausdorff_distance(output, input, sampling);
     const double diagonal = bounding_box_diagonal(input);
+    q.hausdorff = sampling.certified_error > 0 && diagonal > 0
+                    ? certified_symmetric_Hausdorff_distance(output, input, sampling.certified_error * diagonal)
+                    : symmetric_Hausdorff_distance(output, input, sampling);
     q.hausdorff_percent_of_diagonal = diagonal > 0. ? 100. * q.hausdorff / diagonal : -1.;
   }
   return q;
