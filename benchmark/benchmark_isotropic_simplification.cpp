@@ -30,7 +30,8 @@
 //     it), both stopped by Count_stop_predicate at the edge count of the target vertex count
 //     (Euler: 3 edges per interior collapse; re-run with a corrected count if the vertex count
 //     is off).  The figures are those of mesh_quality.h (the Hausdorff distance certified to
-//     within 0.01 % of the diagonal; until 2026-12-25 sampled, which can miss the farthest point).  "time" is the median of the final run
+//     within 0.01 % of the diagonal; until 2026-12-25 sampled, which can miss the farthest
+//     point).  "time" is the median of the final run
 //     (SMGD_BENCHMARK_REPEATS, default 3; ours runs once when a run takes over 5 s); "time incl.
 //     tuning" adds the tuning runs of the reference (one run each).  CGAL's functions run on one
 //     thread, ours on T.
