@@ -457,7 +457,7 @@ void hausdorff_study()
     for(unsigned seed : {1u, 2u})
       header.push_back(std::to_string(n / 1000) + "K s" + std::to_string(seed));
   header.push_back("time at 200K");
-  header.push_back("certified");   // to within 0.01 % (mesh_quality.h's default)
+  header.push_back("certified");   // to within mesh_quality.h's default error
   smgd_bench::Table table(header);
   for(const Row& row : rows) {
     Mesh input;
@@ -497,7 +497,8 @@ void hausdorff_study()
       {
         std::ostringstream v;
         v << std::setprecision(4)
-          << 100. * smgd_bench::certified_symmetric_Hausdorff_distance(output.second, input, 1e-4 * diagonal) / diagonal;
+          << 100. * smgd_bench::certified_symmetric_Hausdorff_distance(
+                      output.second, input, smgd_bench::Hausdorff_sampling().certified_error * diagonal) / diagonal;
         cells.push_back(v.str());
       }
       table.add_row(cells);
