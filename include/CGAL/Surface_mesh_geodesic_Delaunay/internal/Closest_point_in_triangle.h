@@ -102,7 +102,9 @@ double walk_to_nearest_face(const Graph& g, const Vpm& vpm, const double q[3],
       double fw[3], fa[3], fb[3], fc[3];
       face_corners(g, vpm, f, fa, fb, fc);
       const double d = closest_point_in_triangle(q, fa, fb, fc, fw);
-      if(!(d < best)) return;
+      // (only nearer by a relative 1e-9: of two faces as near, as at their common edge, the walk
+      // stays on the one it is on at any scale, not on the one rounding favours)
+      if(!(d < best * (1 - 1e-9))) return;
       best = d;
       nearer = f;
       std::copy(fw, fw + 3, nearer_w);
@@ -151,7 +153,7 @@ double nearest_face_from_vertex(const Graph& g, const Vpm& vpm, const double q[3
     if(f == null_face) continue;
     face_corners(g, vpm, f, a, b, c);
     const double d = closest_point_in_triangle(q, a, b, c, w);
-    if(d < best) { best = d; at = f; }
+    if(d < best * (1 - 1e-9)) { best = d; at = f; }   // (ties: the first, as in the walk)
   }
   if(at == null_face) return best;
   return walk_to_nearest_face(g, vpm, q, at, w, a, b, c, max_steps, through_corners);

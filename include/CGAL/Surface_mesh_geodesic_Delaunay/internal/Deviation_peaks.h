@@ -234,14 +234,18 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   std::vector<std::size_t> star_points;       // input points matched to them
   std::vector<std::pair<double, std::size_t> > bounded;
   // the squared distance from input point i to the star with its current positions, and the
-  // face number of the nearest star face
+  // face number of the nearest star face: of two faces as near within a relative 1e-9 (a point
+  // nearest to their common edge), the one of smaller number, so that the point joins the same
+  // face at any scale (the stars that count it depend on it: elephant -> 250 scaled by 3 gave 66
+  // other vertices when the first of the two by rounding won)
   auto to_star = [&](std::size_t i, std::size_t& nearest_face) {
     const double q[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
-    double nearest = std::numeric_limits<double>::infinity(), fa[3], fb[3], fc[3], w[3];
+    double nearest = std::numeric_limits<double>::infinity(), chosen = nearest, fa[3], fb[3], fc[3], w[3];
     for(std::size_t k : star) {
       face_corners(out, vpm, face_list[k], fa, fb, fc);
       const double d = closest_point_in_triangle(q, fa, fb, fc, w);
-      if(d < nearest) { nearest = d; nearest_face = k; }
+      nearest = (std::min)(nearest, d);
+      if(d < chosen * (1 - 1e-9) || (!(d > chosen * (1 + 1e-9)) && k < nearest_face)) { chosen = d; nearest_face = k; }
     }
     return nearest;
   };
