@@ -869,6 +869,40 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
 
+// the sweep for the mean shape (uniform tangential relaxation within a fidelity guard, then onto
+// the input) raises the mean triangle quality of the raw output and leaves every vertex on the
+// input; with a guard of 0.02 mean edges the vertices drift less far than with none (a huge
+// one; CGAL halves a refused move, so about as many vertices move)
+TEST(Output_optimisation, the_umbrella_sweep_raises_the_mean_shape_on_the_input)
+{
+  const Mesh& m = cached_mesh("elephant");
+  Mesh raw;
+  SMGD::isotropic_simplification(m, raw, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
+  SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
+  Mesh guarded = raw, unguarded = raw;
+  const std::size_t moved = input.umbrella_relaxation(guarded, get(CGAL::vertex_point, guarded), 10, 0.02);
+  const std::size_t moved_unguarded = input.umbrella_relaxation(unguarded, get(CGAL::vertex_point, unguarded), 10, 1e9);
+  EXPECT_GT(moved, 0u);
+  EXPECT_GT(moved_unguarded, 0u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(guarded));
+  EXPECT_EQ(component_topology(guarded), component_topology(m));
+  const smgd_bench::Mesh_quality q0 = smgd_bench::shape_quality(raw), q1 = smgd_bench::shape_quality(guarded);
+  EXPECT_GT(q1.q_avg, q0.q_avg + 0.005);
+  CGAL::Bbox_3 box;
+  for(auto v : vertices(m)) box += m.point(v).bbox();
+  const double diagonal2 = CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                           CGAL::square(box.zmax() - box.zmin());
+  for(auto v : vertices(guarded)) EXPECT_LT(input.squared_distance_to_input(guarded.point(v)), 1e-16 * diagonal2);
+  // the farthest output vertex from its place in the raw output (a point of the input), as a
+  // bound of how far the guard lets the shape drift: smaller with the guard
+  auto largest_shift = [&](const Mesh& out) {
+    double largest = 0;
+    for(auto v : vertices(out)) largest = (std::max)(largest, CGAL::to_double(CGAL::squared_distance(out.point(v), raw.point(v))));
+    return largest;
+  };
+  EXPECT_LT(largest_shift(guarded), largest_shift(unguarded));
+}
+
 // an output of an input with borders: the input's topology, its border loops in their order, no
 // self-intersection, and a worst triangle of at least `min_angle` degrees and Q `min_q`
 void expect_sound_border_output(const Mesh& m, const Mesh& out, double min_angle, double min_q)

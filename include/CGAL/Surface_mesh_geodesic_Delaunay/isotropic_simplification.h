@@ -261,9 +261,10 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       triangles and projected onto the input; after the rounds (when there is at least one),
  *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
- *       triangles are best (border vertices along the input's border), and a sweep of local
- *       searches for the mean shape and even edge lengths (the topology and the vertex count
- *       stay)}
+ *       triangles are best (border vertices along the input's border), ten rounds of uniform
+ *       tangential relaxation kept within 2 % of a mean edge of the input and projected onto it,
+ *       and a sweep of local searches for the mean shape and even edge lengths (the topology
+ *       and the vertex count stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
  *   \cgalParamNEnd
@@ -775,6 +776,15 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // Laurana50k -> 2,000 went from 0.486 to 0.56-0.58 % in Hausdorff distance, either guard)
     if(keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 15 * degree, 0.5 * degree, &flipped, 0.05)) > 0)
       raise_worst_triangles_border_first();
+    // the mean shape: uniform tangential relaxation within 2 % of a mean edge of the input (see
+    // Projected_relaxation::umbrella_relaxation()), then the worst triangles again.  Measured on
+    // 13 inputs (bunny00, armadillo, refined_elephant -> 2,000, bunny00 -> 5,000, stanford-bunny
+    // -> 5,000 and eight of ../shared/meshes, one thread): Qavg +0.006 to +0.021 (mean 0.8728
+    // -> 0.8844), the edge-length CV +0.005 on average, the certified Hausdorff distance 0.80 to
+    // 1.13 times what it was (1.015 on average: it moves either way with any small change of
+    // the shapes, as the fidelity 0.01 gave 0.84 to 1.43 times); Qmin lower on two of the 13
+    // (casting 0.210 -> 0.167, Laurana50k 0.336 -> 0.309), higher on two
+    if(r.umbrella_relaxation(tm_out, out_vpm, 10, 0.02) > 0) raise_worst_triangles_border_first();
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)
