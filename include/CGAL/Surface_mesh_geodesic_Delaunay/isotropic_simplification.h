@@ -779,11 +779,10 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // the mean shape: uniform tangential relaxation within 2 % of a mean edge of the input (see
     // Projected_relaxation::umbrella_relaxation()), then the worst triangles again.  Measured on
     // 13 inputs (bunny00, armadillo, refined_elephant -> 2,000, bunny00 -> 5,000, stanford-bunny
-    // -> 5,000 and eight of ../shared/meshes, one thread): Qavg +0.006 to +0.021 (mean 0.8728
-    // -> 0.8844), the edge-length CV +0.005 on average, the certified Hausdorff distance 0.80 to
-    // 1.13 times what it was (1.015 on average: it moves either way with any small change of
-    // the shapes, as the fidelity 0.01 gave 0.84 to 1.43 times); Qmin lower on two of the 13
-    // (casting 0.210 -> 0.167, Laurana50k 0.336 -> 0.309), higher on two
+    // -> 5,000 and eight of ../shared/meshes, one thread): Qavg +0.006 to +0.020 (mean 0.8728
+    // -> 0.8840), the edge-length CV +0.004 on average, the certified Hausdorff distance 0.81 to
+    // 1.08 times what it was (0.982 on average; it moves either way with any small change of the
+    // shapes), Qmin within 0.007 or higher
     if(r.umbrella_relaxation(tm_out, out_vpm, 10, 0.02) > 0) raise_worst_triangles_border_first();
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the

@@ -15,6 +15,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/internal/Closest_point_in_triangle.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -504,22 +505,18 @@ public:
   }
 
   /*
-   * A sweep for the mean shape, before improve_shapes(): `iterations` rounds of uniform
-   * tangential relaxation (every interior vertex towards the mean of its neighbours, in its
-   * tangent plane: the plane through it normal to the area-weighted normal of its star; the
-   * targets of a round computed first, then the moves made in vertex order, as CGAL's
-   * Polygon_mesh_processing::tangential_relaxation() does), then every moved vertex onto the
-   * input.  A move is halved, up to five times, then given up, while it would turn a triangle of
-   * the star over or leave the star farther than `fidelity` mean incident edges from where the
-   * vertex was before the sweep (a point of the input): without that guard the sweep cut tips
-   * (measured with CGAL's function in its place, armadillo -> 2,000: Hausdorff distance 1.031 %
-   * -> 1.162 % of the diagonal; with the guard 1.040 %).
-   * The moved vertices go to the nearest input point found by a walk over the input from the
-   * face of their start (they stay on its sheet), or back to the start if that would turn a
-   * triangle of the star over, or stay where the sweep put them if both would (not seen on the
-   * inputs measured).  Border vertices stay.  Sequential and deterministic; the normals are
-   * sums, with no threshold, so the result is the same at any scale up to rounding.  Returns
-   * the number of vertices moved.
+   * A sweep for the mean shape, before improve_shapes(): `iterations` rounds of CGAL's uniform
+   * tangential relaxation (Polygon_mesh_processing::tangential_relaxation(): every interior
+   * vertex towards the mean of its neighbours, in its tangent plane; the targets of a round
+   * first, then the moves), then every moved vertex onto the input.  CGAL halves, then gives up,
+   * a move that would fold the star, and here also one that would leave the star farther than
+   * `fidelity` mean incident edges from where the vertex was before the sweep (a point of the
+   * input): without that guard the sweep cut tips (armadillo -> 2,000: Hausdorff distance
+   * 1.031 % -> 1.162 % of the diagonal; with it 1.040 %).  The moved vertices go to the nearest
+   * input point found by a walk over the input from the face of their start (they stay on its
+   * sheet), or back to the start if that would turn a triangle of the star over, or stay where
+   * the sweep put them if both would (not seen on the inputs measured).  Border vertices stay.
+   * Sequential and deterministic.  Returns the number of vertices moved.
    */
   template <class PolygonMesh, class OutputVpm>
   std::size_t umbrella_relaxation(PolygonMesh& out, const OutputVpm& vpm_out, unsigned iterations, double fidelity) const
@@ -527,63 +524,34 @@ public:
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
     auto cross = Kernel().construct_cross_product_vector_3_object();
-    std::vector<vertex_descriptor> interior;
-    for(vertex_descriptor v : vertices(out))
-      if(halfedge(v, out) != boost::graph_traits<PolygonMesh>::null_halfedge() && !CGAL::is_border(v, out)) interior.push_back(v);
-    std::vector<Point> start, goal(interior.size());
-    for(vertex_descriptor v : interior) start.push_back(get(vpm_out, v));
+    auto start = get(CGAL::dynamic_vertex_property_t<Point>(), out);
+    for(vertex_descriptor v : vertices(out)) put(start, v, get(vpm_out, v));
     // the normal of the face of h (h's target is the moving vertex) with `p` in place of it
     auto normal_with = [&](halfedge_descriptor h, const Point& p) -> Vector {
       const Point& a = get(vpm_out, source(h, out));
       const Point& b = get(vpm_out, target(next(h, out), out));
       return cross(Vector(a, p), Vector(a, b));   // the face runs a -> v -> b
     };
-    for(unsigned round = 0; round < iterations; ++round) {
-      for(std::size_t k = 0; k < interior.size(); ++k) {
-        const vertex_descriptor v = interior[k];
-        const Point p = get(vpm_out, v);
-        Vector normal(0, 0, 0);
-        double x = 0, y = 0, z = 0;
-        std::size_t degree = 0;
-        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-          const Point& a = get(vpm_out, source(h, out));
-          normal = normal + normal_with(h, p);
-          x += CGAL::to_double(a.x()); y += CGAL::to_double(a.y()); z += CGAL::to_double(a.z());
-          ++degree;
-        }
-        const double length = std::sqrt(CGAL::to_double(normal.squared_length()));
-        const Point mean(x / double(degree), y / double(degree), z / double(degree));
-        if(!(length > 0)) { goal[k] = p; continue; }
-        const Vector n = normal / length;
-        goal[k] = mean + (n * Vector(mean, p)) * n;   // the mean, into the tangent plane at p
+    auto within_fidelity = [&](vertex_descriptor v, const Point&, const Point&) {
+      const Point& p = get(vpm_out, v);   // (the new place: CGAL asks once it is written)
+      double gap = std::numeric_limits<double>::infinity(), edge_sum = 0;
+      std::size_t degree = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+        edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm_out, source(h, out)), p)));
+        ++degree;
+        if(CGAL::is_border(h, out)) continue;
+        const typename Kernel::Triangle_3 t(get(vpm_out, source(h, out)), p, get(vpm_out, target(next(h, out), out)));
+        gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(get(start, v), t)));
       }
-      for(std::size_t k = 0; k < interior.size(); ++k) {
-        const vertex_descriptor v = interior[k];
-        const Point p = get(vpm_out, v);
-        const Vector move(p, goal[k]);
-        auto acceptable = [&](const Point& q) {
-          double gap = std::numeric_limits<double>::infinity(), edge_sum = 0;
-          std::size_t degree = 0;
-          for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-            if(!(CGAL::to_double(normal_with(h, p) * normal_with(h, q)) > 0)) return false;
-            const Point& a = get(vpm_out, source(h, out));
-            edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, q)));
-            ++degree;
-            const typename Kernel::Triangle_3 t(a, q, get(vpm_out, target(next(h, out), out)));
-            gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(start[k], t)));
-          }
-          return gap <= CGAL::square(fidelity * edge_sum / double(degree));
-        };
-        for(double share = 1; share > 0.03; share *= 0.5) {
-          const Point q = p + share * move;
-          if(acceptable(q)) { put(vpm_out, v, q); break; }
-        }
-      }
-    }
+      return degree > 0 && gap <= CGAL::square(fidelity * edge_sum / double(degree));
+    };
+    CGAL::Polygon_mesh_processing::tangential_relaxation(
+      out, CGAL::parameters::number_of_iterations(iterations).vertex_point_map(vpm_out).geom_traits(Kernel())
+             .allow_move_functor(within_fidelity));
     std::size_t moved = 0;
-    for(std::size_t k = 0; k < interior.size(); ++k) {
-      const vertex_descriptor v = interior[k];
-      const Point now = get(vpm_out, v), from = start[k];
+    for(vertex_descriptor v : vertices(out)) {
+      if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
+      const Point now = get(vpm_out, v), from = get(start, v);
       if(now == from) continue;
       ++moved;
       // does the star with the vertex at q face the way it does with the vertex at `now`?
