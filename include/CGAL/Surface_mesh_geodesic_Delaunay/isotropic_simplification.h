@@ -262,9 +262,10 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
  *       triangles are best (border vertices along the input's border), ten rounds of uniform
- *       tangential relaxation kept within 2 % of a mean edge of the input and projected onto it,
- *       and a sweep of local searches for the mean shape and even edge lengths (the topology
- *       and the vertex count stay)}
+ *       tangential relaxation (a move kept only while the vertex's triangles pass within 2 % of
+ *       a mean edge of its place on the input) and a projection onto the input, and a sweep of
+ *       local searches for the mean shape and even edge lengths (the topology and the vertex
+ *       count stay)}
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{`3`, and `0` with `Evolution_mode::PAPER`}
  *   \cgalParamNEnd

@@ -241,12 +241,15 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   auto to_star = [&](std::size_t i, std::size_t& nearest_face) {
     const double q[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
     double nearest = std::numeric_limits<double>::infinity(), chosen = nearest, fa[3], fb[3], fc[3], w[3];
+    std::size_t chosen_face = std::numeric_limits<std::size_t>::max();
     for(std::size_t k : star) {
       face_corners(out, vpm, face_list[k], fa, fb, fc);
       const double d = closest_point_in_triangle(q, fa, fb, fc, w);
       nearest = (std::min)(nearest, d);
-      if(d < chosen * (1 - 1e-9) || (!(d > chosen * (1 + 1e-9)) && k < nearest_face)) { chosen = d; nearest_face = k; }
+      const bool nearer = d < chosen * (1 - 1e-9), as_near = !nearer && d <= chosen * (1 + 1e-9);
+      if(nearer || (as_near && k < chosen_face)) { chosen = d; chosen_face = k; }
     }
+    if(chosen_face != std::numeric_limits<std::size_t>::max()) nearest_face = chosen_face;
     return nearest;
   };
   auto star_error = [&](std::size_t kv, const Point& p, double bound) {
