@@ -293,7 +293,11 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *     \cgalParamDefault{`Evolution_mode::DEFAULT`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{random_seed}
- *     \cgalParamDescription{the seed of the random initial sampling}
+ *     \cgalParamDescription{the seed of the random initial sampling: the samples that
+ *       `Sampling_strategy::RANDOM` draws after the border ones, the first sample of
+ *       `Sampling_strategy::FARTHEST_POINT`.  On an input with border loops the farthest-point
+ *       sampling starts from the border samples and draws nothing, so there the seed does not
+ *       change the output}
  *     \cgalParamType{`unsigned int`}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd

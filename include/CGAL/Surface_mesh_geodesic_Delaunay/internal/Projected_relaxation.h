@@ -274,7 +274,8 @@ public:
    * of a triangle whose `target_score()` is under `threshold` moves to the point of the input,
    * near it, that maximises the smallest `target_score()` of its incident triangles.  A pattern
    * search in its tangent plane: 8 directions, from a fifth of the mean incident edge, the step
-   * halved when no direction gains; every trial point is projected onto the input.  A trial
+   * halved when no direction gains; every trial point is projected onto the input (by a walk
+   * from the face of the best point so far).  A trial
    * point is refused when it turns an incident triangle over, lies farther than `max_jump`
    * mean incident edges from the start, or leaves the start (a point of the input) more than
    * `fidelity` mean edges away from the new star (the guard of `step()`, tighter: measured on
@@ -340,21 +341,28 @@ public:
           Point best = old;
           double best_score = start;
           double step = 0.2 * mean_edge;
-          // trial points projected with the best point so far and its face as the search's hint
-          // (the same answers, with most of the tree pruned from the start: cheese.off -> 300
-          // 18 % faster)
-          std::pair<Point, input_face> best_foot = m_tree.closest_point_and_primitive(old);
+          // trial points projected by a walk over the input from the face of the best point so
+          // far (closest_point_near(), as in improve_shapes(): it stays on that sheet of a thin
+          // part).  The search tree's projections, even with the best point as a hint, made
+          // this pass most of the run where most vertices have a bad triangle: cheese.off (genus
+          // 133) -> 2,000, four calls of 5.3-6.2 s each, 1.7-1.9 s so.  The walk's projection
+          // rounds differently in the last bits; on 13 inputs with 3 seeds each, 24 of 39
+          // outputs kept their quality figures to the digits printed, the others moved as any
+          // small change moves them (Qavg by 0.003 at most, mean Qavg and Hausdorff distance
+          // unchanged)
+          input_face best_face = m_tree.closest_point_and_primitive(old).second;
           for(int it = 0; it < 24 && step > 0.005 * mean_edge; ++it) {
-            std::pair<Point, input_face> trial_foot = best_foot;
+            Point trial_point = best;
+            input_face trial_face = best_face;
             double trial_score = best_score;
             for(int k = 0; k < 8; ++k) {
               const double theta = k * pi / 4;
-              const std::pair<Point, input_face> foot =
-                closest_point_and_face(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2), best_foot);
-              const double s = score(foot.first);
-              if(s > trial_score) { trial_score = s; trial_foot = foot; }
+              input_face f = best_face;
+              const Point p = closest_point_near(best + step * (std::cos(theta) * t1 + std::sin(theta) * t2), f, true);
+              const double s = score(p);
+              if(s > trial_score) { trial_score = s; trial_point = p; trial_face = f; }
             }
-            if(trial_score > best_score) { best_score = trial_score; best_foot = trial_foot; best = best_foot.first; }
+            if(trial_score > best_score) { best_score = trial_score; best = trial_point; best_face = trial_face; }
             else step *= 0.5;
           }
           if(!(best_score > start + 1e-4)) continue;
