@@ -346,10 +346,10 @@ public:
           // part).  The search tree's projections, even with the best point as a hint, made
           // this pass most of the run where most vertices have a bad triangle: cheese.off (genus
           // 133) -> 2,000, four calls of 5.3-6.2 s each, 1.7-1.9 s so.  The walk's projection
-          // rounds differently in the last bits; on 13 inputs with 3 seeds each, 24 of 39
-          // outputs kept their quality figures to the digits printed, the others moved as any
-          // small change moves them (Qavg by 0.003 at most, mean Qavg and Hausdorff distance
-          // unchanged)
+          // rounds differently in the last bits.  On 13 inputs with 6 seeds or counts each, 59
+          // of 78 outputs kept their Hausdorff distance to the digits printed; of the others 8
+          // rose and 11 fell, by up to 27 % either way, as any small change moves them (mean
+          // Qavg unchanged, no new Qmin under 0.6)
           input_face best_face = m_tree.closest_point_and_primitive(old).second;
           for(int it = 0; it < 24 && step > 0.005 * mean_edge; ++it) {
             Point trial_point = best;
