@@ -871,7 +871,7 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
 
 // the sweep for the mean shape (uniform tangential relaxation within a fidelity guard, then onto
 // the input) raises the mean triangle quality of the raw output and leaves every vertex on the
-// input; with a guard of 0.02 mean edges the vertices drift less far than with none (a huge
+// input; with the default guard of 0.05 mean edges the vertices drift less far than with none (a huge
 // one; CGAL halves a refused move, so about as many vertices move)
 TEST(Output_optimisation, the_umbrella_sweep_raises_the_mean_shape_on_the_input)
 {
@@ -880,7 +880,7 @@ TEST(Output_optimisation, the_umbrella_sweep_raises_the_mean_shape_on_the_input)
   SMGD::isotropic_simplification(m, raw, P::number_of_vertices(400).number_of_relaxation_steps(std::size_t(0)));
   SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
   Mesh guarded = raw, unguarded = raw;
-  const std::size_t moved = input.umbrella_relaxation(guarded, get(CGAL::vertex_point, guarded), 10, 0.02);
+  const std::size_t moved = input.umbrella_relaxation(guarded, get(CGAL::vertex_point, guarded), 10, 0.05);
   const std::size_t moved_unguarded = input.umbrella_relaxation(unguarded, get(CGAL::vertex_point, unguarded), 10, 1e9);
   EXPECT_GT(moved, 0u);
   EXPECT_GT(moved_unguarded, 0u);

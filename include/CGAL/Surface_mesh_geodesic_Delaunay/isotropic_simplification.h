@@ -262,7 +262,7 @@ bool call_visitor(std::reference_wrapper<Visitor>& v, const Isotropic_simplifica
  *       flips that raise the smallest angle of bad triangles, a local search that moves the
  *       vertices of the triangles short of Q 0.6 or 30 degrees on the input to where their
  *       triangles are best (border vertices along the input's border), ten rounds of uniform
- *       tangential relaxation (a move kept only while the vertex's triangles pass within 2 % of
+ *       tangential relaxation (a move kept only while the vertex's triangles pass within 5 % of
  *       a mean edge of its place on the input) and a projection onto the input, and a sweep of
  *       local searches for the mean shape and even edge lengths (the topology and the vertex
  *       count stay)}
@@ -781,14 +781,18 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
     // Laurana50k -> 2,000 went from 0.486 to 0.56-0.58 % in Hausdorff distance, either guard)
     if(keep_flips(internal::angle_flips(tm_out, out_vpm, 10, Gt(), squared_distance_to_input, 15 * degree, 0.5 * degree, &flipped, 0.05)) > 0)
       raise_worst_triangles_border_first();
-    // the mean shape: uniform tangential relaxation within 2 % of a mean edge of the input (see
+    // the mean shape: uniform tangential relaxation within 5 % of a mean edge of the input (see
     // Projected_relaxation::umbrella_relaxation()), then the worst triangles again.  Measured on
     // 13 inputs (bunny00, armadillo, refined_elephant -> 2,000, bunny00 -> 5,000, stanford-bunny
-    // -> 5,000 and eight of ../shared/meshes, one thread): Qavg +0.006 to +0.020 (mean 0.8728
-    // -> 0.8840), the edge-length CV +0.004 on average, the certified Hausdorff distance 0.81 to
-    // 1.08 times what it was (0.982 on average; it moves either way with any small change of the
-    // shapes), Qmin within 0.007 or higher
-    if(r.umbrella_relaxation(tm_out, out_vpm, 10, 0.02) > 0) raise_worst_triangles_border_first();
+    // -> 5,000 and eight of ../shared/meshes, one thread), with a 2 % guard, one run each: Qavg
+    // +0.006 to +0.020 (mean 0.8728 -> 0.8840), the edge-length CV +0.004 on average, the
+    // certified Hausdorff distance 0.81 to 1.08 times what it was (0.982 on average; it moves
+    // either way with any small change of the shapes), Qmin within 0.007 or higher.  5 % instead
+    // of 2 %, over two sets of six runs per input (seeds and vertex counts): mean Qavg +0.0037
+    // both times, the Hausdorff distance 0.994 and 0.985 times (geometric mean over the inputs),
+    // as many runs of the closed inputs under Qmin 0.6 (0 and 2 of 48); 10 % gave +0.0062 and
+    // 0.977, but 2 such runs of 48 where 2 % had none (benchmark/README.md, session 23)
+    if(r.umbrella_relaxation(tm_out, out_vpm, 10, 0.05) > 0) raise_worst_triangles_border_first();
     // and a last sweep for the mean shape and even edge lengths, away from creases (measured
     // on the same four: Qavg +0.008 to +0.010, the Hausdorff distance within 0.001 % of the
     // diagonal)

@@ -321,6 +321,11 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
         if(!CGAL::is_border(h, out)) e = (std::max)(e, face_error(get(face_number, face(h, out))));
       if(e >= threshold) todo.emplace_back(e, k);
     }
+    // in steps of 1e-8 of the threshold, then by vertex number: stars that share the same peak
+    // measure it apart, equal but for the last bits, and their order then followed rounding
+    // (elephant -> 250 at scales 1 and 1e6, with the sweep's guard at 5 %: four stars at 1.0878
+    // times the threshold came in another order, and 17 output vertices ended elsewhere)
+    for(auto& t : todo) t.first = double(std::llround(t.first / threshold * 1e8));
     std::sort(todo.begin(), todo.end(), [](const std::pair<double, std::size_t>& x, const std::pair<double, std::size_t>& y) {
       return x.first > y.first || (x.first == y.first && x.second < y.second);
     });
