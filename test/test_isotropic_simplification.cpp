@@ -22,6 +22,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
@@ -37,6 +38,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -1036,6 +1038,76 @@ TEST(Output_optimisation, the_fit_to_the_input_lowers_the_Hausdorff_distance)
   EXPECT_LT(q.hausdorff_percent_of_diagonal, 0.5 * q_on.hausdorff_percent_of_diagonal);
   EXPECT_GT(r.peak_moves, 0u);
   EXPECT_EQ(r_on.peak_moves, 0u);
+}
+
+// The peaks pass measures the input inside its faces too.  The input: the plane z = 0 on a 4 x 4
+// grid whose middle cell [-1, 1]^2 is two triangles with their common edge through the origin,
+// and, apart, the upper 70 % of a tent of height 0.3 over that cell; the output: the grid with
+// the whole tent in the middle cell.  Every input vertex lies on the output and every output
+// point is within 0.075 of the input, but the origin is 0.287 from the tent: only a point inside
+// an input face sees that.  Measured (certified to 1e-5): with the inner points the pass takes
+// the apex down, symmetric Hausdorff distance 0.287 -> 0.162; with the input's vertices alone
+// (inner share infinite) 0.235.  Asserted: under 0.2 with them, over 0.22 without.
+TEST(Output_optimisation, the_peaks_pass_measures_the_input_inside_its_faces)
+{
+  const double h = 0.3, upper = 0.7, xs[4] = {-2, -1, 1, 2};
+  Mesh in, grid;
+  vertex_descriptor g[4][4], o[4][4];
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j) {
+      g[i][j] = in.add_vertex(Point(xs[i], xs[j], 0));
+      o[i][j] = grid.add_vertex(Point(xs[i], xs[j], 0));
+    }
+  const vertex_descriptor apex = grid.add_vertex(Point(0, 0, h));
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) {
+      ASSERT_NE(in.add_face(g[i][j], g[i + 1][j], g[i + 1][j + 1]), Mesh::null_face());
+      ASSERT_NE(in.add_face(g[i][j], g[i + 1][j + 1], g[i][j + 1]), Mesh::null_face());
+      if(i == 1 && j == 1) {
+        const vertex_descriptor c[4] = {o[1][1], o[2][1], o[2][2], o[1][2]};
+        for(int k = 0; k < 4; ++k) ASSERT_NE(grid.add_face(c[k], c[(k + 1) % 4], apex), Mesh::null_face());
+      } else {
+        ASSERT_NE(grid.add_face(o[i][j], o[i + 1][j], o[i + 1][j + 1]), Mesh::null_face());
+        ASSERT_NE(grid.add_face(o[i][j], o[i + 1][j + 1], o[i][j + 1]), Mesh::null_face());
+      }
+    }
+  const vertex_descriptor top = in.add_vertex(Point(0, 0, h));
+  const double cx[4] = {-1, 1, 1, -1}, cy[4] = {-1, -1, 1, 1};
+  vertex_descriptor ring[4];
+  for(int k = 0; k < 4; ++k) ring[k] = in.add_vertex(Point(upper * cx[k], upper * cy[k], (1 - upper) * h));
+  for(int k = 0; k < 4; ++k) ASSERT_NE(in.add_face(ring[k], ring[(k + 1) % 4], top), Mesh::null_face());
+
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  auto symmetric_distance = [&](const Mesh& out) {
+    return (std::max)(PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(in, out, 1e-5),
+                      PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(out, in, 1e-5));
+  };
+  EXPECT_NEAR(symmetric_distance(grid), h / std::sqrt(1 + h * h), 1e-4);
+  SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, in)), K> input(in, get(CGAL::vertex_point, in));
+  // the input points (the input's vertices, by index) and the output vertex each walk starts from
+  std::vector<Point> points;
+  std::vector<vertex_descriptor> start;
+  for(vertex_descriptor v : vertices(in)) {
+    points.push_back(in.point(v));
+    start.push_back(std::size_t(v) < 16 ? o[std::size_t(v) / 4][std::size_t(v) % 4] : apex);
+  }
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(auto f : faces(in)) {
+    const auto e = halfedge(f, in);
+    triangles.push_back({std::size_t(source(e, in)), std::size_t(target(e, in)), std::size_t(target(next(e, in), in))});
+  }
+  auto lowered = [&](double inner_share) {
+    Mesh out = grid;
+    SMGD::internal::Border_tracks<K, Mesh> no_tracks;
+    no_tracks.finish(out);
+    const std::size_t moves = SMGD::internal::lower_deviation_peaks(out, get(CGAL::vertex_point, out), K(), points, start, triangles,
+                                                                    input, no_tracks, 1, 0.8, 4, 1.1, 0.25, inner_share);
+    EXPECT_GT(moves, 0u);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+    return symmetric_distance(out);
+  };
+  EXPECT_LT(lowered(0.5), 0.2);
+  EXPECT_GT(lowered(std::numeric_limits<double>::infinity()), 0.22);
 }
 
 // walk_to_nearest_face() over the input, as lower_deviation_peaks() walks: from the face of the

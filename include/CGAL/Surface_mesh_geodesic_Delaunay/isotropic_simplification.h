@@ -39,6 +39,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -817,8 +818,17 @@ isotropic_simplification(const TriangleMesh& tm_in, PolygonMesh& tm_out,
       }
       result.fitted_vertices = internal::fit_to_input(tm_out, out_vpm, Gt(), points, start, threads, 0.7, 0.25, 1.1);
       // then the largest distances left, at rims and tips, lowered by local moves (see
-      // internal::lower_deviation_peaks())
-      result.peak_moves = internal::lower_deviation_peaks(tm_out, out_vpm, Gt(), points, start, r, tracks, threads, 0.8, 4, 1.1, 0.25);
+      // internal::lower_deviation_peaks()); it measures the input at its vertices and inside
+      // the faces (`triangles`) where the output may be farther than from their corners
+      std::vector<std::array<std::size_t, 3> > triangles;
+      triangles.reserve(num_faces(tm_in));
+      for(auto f : faces(tm_in)) {
+        const auto h = halfedge(f, tm_in);
+        triangles.push_back({std::size_t(get(vim, source(h, tm_in))), std::size_t(get(vim, target(h, tm_in))),
+                             std::size_t(get(vim, target(next(h, tm_in), tm_in)))});
+      }
+      result.peak_moves = internal::lower_deviation_peaks(tm_out, out_vpm, Gt(), points, start, triangles, r, tracks, threads,
+                                                          0.8, 4, 1.1, 0.25, 0.5);
     }
   }
   result.seconds_relaxation = internal::seconds_since(t_relax);

@@ -43,7 +43,8 @@ namespace internal {
  *
  * The distance of a face: the largest of the distances of the input points matched to it (the
  * input's vertices, matched by a walk from the output vertex of their cell's sample as in
- * fit_to_input()) to the output, and of its own sample points to the input (a barycentric grid
+ * fit_to_input(), and points inside the input's faces, below) to the output, and of its own
+ * sample points to the input (a barycentric grid
  * of step 1/4 without the corners: 12 points; with the 7 points of a step-1/2 grid and the
  * centroids, refined_elephant -> 2,000 kept 0.49 % where an edge's largest distance was a fifth
  * of the way along it).  The distance of a vertex's star: the largest over its faces and the
@@ -57,6 +58,15 @@ namespace internal {
  * from the start, or brings the worst `target_score()` of the star under the smaller of its start
  * value and `floor`.  At most `rounds` rounds, each after one that moved.  Vertices of faces that
  * then intersect another face go back to where they were before this pass.
+ *
+ * The input's corners alone miss the inside of its faces where the input is coarse: on
+ * stanford-bunny -> 5,000 (seed 1) the farthest input point, 0.438 % of the diagonal from the
+ * output, lay inside an input face whose corners were within 0.28 %, and the pass lowered other
+ * peaks (0.360 % with the inner points; over 13 inputs and twice 6 runs each, the Hausdorff
+ * distance 0.973 and 0.970 times what it was, geometric mean).  `input_triangles` are the input's
+ * faces, as numbers of its vertices in `input_points`; those whose inside may be farther from
+ * the output than `inner_share` times the largest distance at the start add their centroid and
+ * edge midpoints to the input points (the bound: see below).
  *
  * The input side goes through `input` (a Projected_relaxation).  Every distance to the input
  * that is compared is exact (the search tree, from the last foot as a hint; the input points'
@@ -86,11 +96,12 @@ namespace internal {
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class Input>
 std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
-                                  const std::vector<typename Kernel::Point_3>& points,
-                                  const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& start,
+                                  const std::vector<typename Kernel::Point_3>& input_points,
+                                  const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& input_start,
+                                  const std::vector<std::array<std::size_t, 3> >& input_triangles,
                                   const Input& input, Border_tracks<Kernel, PolygonMesh>& tracks, unsigned threads,
                                   double share = 0.8, int rounds = 4,
-                                  double floor = 1.1, double clamp = 0.25)
+                                  double floor = 1.1, double clamp = 0.25, double inner_share = 0.5)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
@@ -170,25 +181,32 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
     vertex_error[k] = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, vertex_foot[k].first)));
   });
 
-  // ---- the input points matched to the output (as in fit_to_input())
-  const std::size_t np = points.size();
-  std::vector<face_descriptor> matched(np, null_face);
-  std::vector<double> point_error(np, 0.);
-  for_each_index((std::min)(np, start.size()), [&](std::size_t i) {
-    const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
-    double w[3];
-    const double d = nearest_face_from_vertex(out, vpm, p, start[i], matched[i], w, 16, true);
-    if(matched[i] != null_face) point_error[i] = std::sqrt(d);
-  });
-  std::vector<std::vector<std::size_t> > on_face(nf);
-  for(std::size_t i = 0; i < np; ++i)
-    if(matched[i] != null_face) on_face[get(face_number, matched[i])].push_back(i);
+  // ---- the input points matched to the output (as in fit_to_input()): the input's vertices,
+  // then points inside the input's faces where the output may be farther than at their corners
+  const std::size_t corners_given = (std::min)(input_points.size(), input_start.size());
+  std::vector<Point> points(input_points.begin(), input_points.begin() + corners_given);
+  std::vector<vertex_descriptor> start(input_start.begin(), input_start.begin() + corners_given);
+  std::vector<face_descriptor> matched;
+  std::vector<double> point_error;
+  auto match_points = [&](std::size_t first) {
+    matched.resize(start.size(), null_face);
+    point_error.resize(start.size(), 0.);
+    for_each_index(start.size() - first, [&](std::size_t n) {
+      const std::size_t i = first + n;
+      const double p[3] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+      double w[3];
+      const double d = nearest_face_from_vertex(out, vpm, p, start[i], matched[i], w, 16, true);
+      if(matched[i] != null_face) point_error[i] = std::sqrt(d);
+    });
+  };
+  match_points(0);
 
   // ---- the faces' distances, from the feet of their corners at first
   std::vector<Foot> sample_foot(S * nf);
   std::vector<double> sample_distance(S * nf, 0.);   // exact, or a walk's bound under the threshold
   std::vector<char> sample_exact(S * nf, 0);
   std::vector<double> face_out(nf, 0.), face_in(nf, 0.);
+  std::vector<std::vector<std::size_t> > on_face(nf);   // the input points matched to each face
   auto measure_in = [&](std::size_t k) {
     double e = 0;
     for(std::size_t i : on_face[k]) e = (std::max)(e, point_error[i]);
@@ -221,8 +239,68 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
                                    get(vertex_number, target(next(h, out), out))};
     for(int j = 0; j < S; ++j) sample_foot[S * k + j] = vertex_foot[corner[nearest_corner[j]]];
     measure_out(k, std::numeric_limits<double>::infinity());
-    measure_in(k);
   });
+
+  // ---- points inside the input's faces.  The distance to a triangle is convex, so on an input
+  // triangle whose corners are all nearest to one output face f it stays under its corners'
+  // largest; elsewhere it is at most the largest distance of the corners to any one face f
+  // (d(x, output) <= d(x, f)).  Where that bound reaches `inner_share` of the largest distance
+  // found so far, the input triangle's centroid and edge midpoints join the input points
+  // (stanford-bunny -> 5,000: with the input's vertices alone, the farthest input point, 0.438 %
+  // of the diagonal, lay inside an input face whose corners were within 0.28 %).
+  {
+    double top = 0;
+    for(std::size_t k = 0; k < nv; ++k) top = (std::max)(top, vertex_error[k]);
+    for(std::size_t k = 0; k < nf; ++k) top = (std::max)(top, face_out[k]);
+    for(double e : point_error) top = (std::max)(top, e);
+    const double cut = inner_share * top;
+    const std::size_t nt = input_triangles.size();
+    std::vector<char> inside(nt, 0);
+    for_each_index(nt, [&](std::size_t t) {
+      const std::array<std::size_t, 3>& c = input_triangles[t];
+      if(!(c[0] < corners_given && c[1] < corners_given && c[2] < corners_given)) return;
+      const face_descriptor f[3] = {matched[c[0]], matched[c[1]], matched[c[2]]};
+      if(f[0] == null_face || f[1] == null_face || f[2] == null_face || (f[0] == f[1] && f[1] == f[2])) return;
+      double bound = std::numeric_limits<double>::infinity();
+      for(int j = 0; j < 3; ++j) {
+        if((j > 0 && f[j] == f[0]) || (j > 1 && f[j] == f[1])) continue;
+        double fa[3], fb[3], fc[3], w[3], largest = 0;
+        face_corners(out, vpm, f[j], fa, fb, fc);
+        for(int m = 0; m < 3; ++m) {
+          const Point& x = points[c[m]];
+          const double q[3] = {CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())};
+          largest = (std::max)(largest, closest_point_in_triangle(q, fa, fb, fc, w));
+        }
+        bound = (std::min)(bound, std::sqrt(largest));
+        if(bound < cut) return;
+      }
+      inside[t] = bound >= cut;
+    });
+    // (each edge's midpoint once, from the corner of smaller number)
+    std::vector<std::pair<std::size_t, std::size_t> > edges;
+    for(std::size_t t = 0; t < nt; ++t) {
+      if(!inside[t]) continue;
+      const std::array<std::size_t, 3>& c = input_triangles[t];
+      const Point a = points[c[0]], b = points[c[1]], d = points[c[2]];   // (copies: points grows)
+      const vertex_descriptor from = start[c[0]];
+      points.push_back(Point((a.x() + b.x() + d.x()) / 3, (a.y() + b.y() + d.y()) / 3, (a.z() + b.z() + d.z()) / 3));
+      start.push_back(from);
+      for(int m = 0; m < 3; ++m) edges.emplace_back((std::min)(c[m], c[(m + 1) % 3]), (std::max)(c[m], c[(m + 1) % 3]));
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for(const auto& e : edges) {
+      const Point a = points[e.first], b = points[e.second];
+      const vertex_descriptor from = start[e.first];
+      points.push_back(Point((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2));
+      start.push_back(from);
+    }
+    match_points(corners_given);
+  }
+  const std::size_t np = points.size();
+  for(std::size_t i = 0; i < np; ++i)
+    if(matched[i] != null_face) on_face[get(face_number, matched[i])].push_back(i);
+  for_each_index(nf, measure_in);
   auto face_error = [&](std::size_t k) { return (std::max)(face_in[k], face_out[k]); };
 
   // ---- the star of vertex number `kv` with the vertex at p: its largest distance, exact, but
