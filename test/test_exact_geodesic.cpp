@@ -12,6 +12,7 @@
 // differ by rounding only (observed: <= 1e-12 relative).
 
 #include <smgd_support/data.h>
+#include <smgd_support/geometry.h>
 #include <smgd_support/smsp_sources.h>
 #include <smgd_support/generated_meshes.h>
 
@@ -60,12 +61,7 @@ typedef CGAL::Surface_mesh_shortest_path<SMSP_traits> SMSP;
 
 const double inf = std::numeric_limits<double>::infinity();
 
-double bbox_diagonal(const Mesh& m)
-{
-  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
-  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                   CGAL::square(b.zmax() - b.zmin()));
-}
+using smgd_support::bbox_diagonal;
 
 bool close(double ours, double ref, double diag)
 {

@@ -8,6 +8,7 @@
 // relabelling, the defect report, sampling, and the generic interfaces.
 
 #include <smgd_support/data.h>
+#include <smgd_support/geometry.h>
 #include <smgd_support/smsp_sources.h>
 #include <smgd_support/generated_meshes.h>
 
@@ -61,12 +62,7 @@ const Mesh& cached_mesh(const std::string& name)
   return it->second;
 }
 
-double bbox_diagonal(const Mesh& m)
-{
-  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
-  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                   CGAL::square(b.zmax() - b.zmin()));
-}
+using smgd_support::bbox_diagonal;
 
 std::vector<vertex_descriptor> random_samples(const Mesh& m, std::size_t n, unsigned seed)
 {

@@ -7,6 +7,7 @@
 // invariance, the visitor, bad input.
 
 #include <smgd_support/data.h>
+#include <smgd_support/geometry.h>
 #include <smgd_support/smsp_sources.h>
 #include <smgd_support/topology.h>
 
@@ -863,10 +864,7 @@ TEST(Output_optimisation, the_worst_triangles_reach_30_degrees_on_the_input)
   EXPECT_EQ(component_topology(out), component_topology(m));
   EXPECT_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(out));
   // every output vertex is a point of the input (moves are projected onto it)
-  CGAL::Bbox_3 box;
-  for(auto v : vertices(m)) box += m.point(v).bbox();
-  const double diagonal2 = CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                           CGAL::square(box.zmax() - box.zmin());
+  const double diagonal2 = CGAL::square(smgd_support::bbox_diagonal(m));
   SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> input(m, get(CGAL::vertex_point, m));
   for(auto v : vertices(out)) EXPECT_LT(input.squared_distance_to_input(out.point(v)), 1e-16 * diagonal2);
 }
@@ -890,10 +888,7 @@ TEST(Output_optimisation, the_umbrella_sweep_raises_the_mean_shape_on_the_input)
   EXPECT_EQ(component_topology(guarded), component_topology(m));
   const smgd_bench::Mesh_quality q0 = smgd_bench::shape_quality(raw), q1 = smgd_bench::shape_quality(guarded);
   EXPECT_GT(q1.q_avg, q0.q_avg + 0.005);
-  CGAL::Bbox_3 box;
-  for(auto v : vertices(m)) box += m.point(v).bbox();
-  const double diagonal2 = CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                           CGAL::square(box.zmax() - box.zmin());
+  const double diagonal2 = CGAL::square(smgd_support::bbox_diagonal(m));
   for(auto v : vertices(guarded)) EXPECT_LT(input.squared_distance_to_input(guarded.point(v)), 1e-16 * diagonal2);
   // the farthest output vertex from its place in the raw output (a point of the input), as a
   // bound of how far the guard lets the shape drift: smaller with the guard

@@ -11,6 +11,7 @@
 
 #include <smgd_support/smsp_sources.h>
 #include <smgd_support/data.h>
+#include <smgd_support/geometry.h>
 
 #include <CGAL/Surface_mesh_geodesic_Delaunay/exact_geodesic_distances.h>
 #include <CGAL/Surface_mesh_geodesic_Delaunay/Geodesic_Delaunay_triangulation_3.h>
@@ -133,12 +134,7 @@ std::vector<unsigned> seeds(unsigned count)
   return out;
 }
 
-double bbox_diagonal(const Mesh& m)
-{
-  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
-  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                   CGAL::square(b.zmax() - b.zmin()));
-}
+using smgd_support::bbox_diagonal;
 
 std::pair<long, std::size_t> topology(const Mesh& m)
 {

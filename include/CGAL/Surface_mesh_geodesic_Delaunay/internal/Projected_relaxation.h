@@ -214,13 +214,7 @@ public:
   {
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
-    auto cross = Kernel().construct_cross_product_vector_3_object();
-    // the normal of the face of h (h's target is the moving vertex) with `p` in place of it
-    auto normal_with = [&](halfedge_descriptor h, const Point& p) -> Vector {
-      const Point& a = get(vpm_out, source(h, out));
-      const Point& b = get(vpm_out, target(next(h, out), out));
-      return cross(Vector(a, p), Vector(a, b));   // the face runs a -> v -> b
-    };
+    auto normal_with = [&](halfedge_descriptor h, const Point& p) { return face_normal_with(out, vpm_out, h, p); };
     for(vertex_descriptor v : vertices(out)) {
       if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
       const Point old = get(vpm_out, v);
@@ -531,15 +525,9 @@ public:
   {
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
-    auto cross = Kernel().construct_cross_product_vector_3_object();
     auto start = get(CGAL::dynamic_vertex_property_t<Point>(), out);
     for(vertex_descriptor v : vertices(out)) put(start, v, get(vpm_out, v));
-    // the normal of the face of h (h's target is the moving vertex) with `p` in place of it
-    auto normal_with = [&](halfedge_descriptor h, const Point& p) -> Vector {
-      const Point& a = get(vpm_out, source(h, out));
-      const Point& b = get(vpm_out, target(next(h, out), out));
-      return cross(Vector(a, p), Vector(a, b));   // the face runs a -> v -> b
-    };
+    auto normal_with = [&](halfedge_descriptor h, const Point& p) { return face_normal_with(out, vpm_out, h, p); };
     auto within_fidelity = [&](vertex_descriptor v, const Point&, const Point&) {
       const Point& p = get(vpm_out, v);   // (the new place: CGAL asks once it is written)
       double gap = std::numeric_limits<double>::infinity(), edge_sum = 0;
@@ -614,6 +602,17 @@ public:
   }
 
 private:
+  // the normal of the face of h in `out` (h's target is the moving vertex) with `p` in place of
+  // that vertex
+  template <class PolygonMesh, class OutputVpm>
+  static Vector face_normal_with(const PolygonMesh& out, const OutputVpm& vpm_out,
+                                 typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const Point& p)
+  {
+    const Point& a = get(vpm_out, source(h, out));
+    const Point& b = get(vpm_out, target(next(h, out), out));
+    return Kernel().construct_cross_product_vector_3_object()(Vector(a, p), Vector(a, b));   // the face runs a -> v -> b
+  }
+
   Tree m_tree;
   double m_fidelity;
   const TriangleMesh& m_tm;
