@@ -1242,6 +1242,19 @@ TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not
   EXPECT_EQ(SMGD::internal::valence_3_flips(tip, get(CGAL::vertex_point, tip), K(), on_tip), 0u);
 }
 
+// The same on a real output: bunny00 -> 5,110 (seed 11) leaves an interior star of three
+// triangles (Q 0.466) whose best flip is 0.1-0.2 worse at once (in triangle_shape()); taken,
+// the worst-triangle pass that follows makes the star of four good enough.  Measured: Qmin 0.466
+// with the flip required to gain 0.1 at once, 0.581 now; asserted: above 0.55.
+TEST(Output_optimisation, a_star_of_three_is_flipped_even_when_the_flip_alone_is_worse)
+{
+  const Mesh& m = cached_mesh("bunny00");
+  Mesh out;
+  const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(5110).random_seed(11u));
+  ASSERT_TRUE(r.valid);
+  EXPECT_GT(smgd_bench::shape_quality(out).q_min, 0.55);
+}
+
 // The internal renumbering (faces along a Morton curve, vertices by first use) is a permutation of
 // the faces and of the vertices, and it brings the two ends of an edge near in index: measured by
 // the share of the edges whose ends are at most 1 % of the vertex count apart (for the faces, the

@@ -652,7 +652,11 @@ bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kern
  * Such a vertex v, when its worst triangle has a shape under 0.65 (`triangle_shape()`: 0.6 for
  * the centroid split, the best a flat star of three can do), gets a fourth edge: of the three
  * edges ab opposite v, with corner x across, the one whose flip to vx gives the best worse new
- * triangle is flipped, if that is better than v's worst by 0.1, a and b keep a valence of at least 4, the new triangles face
+ * triangle is flipped, if that is no more than 0.2 worse than v's worst (the worst triangles are
+ * treated after these flips, and a star of four can be made good where one of three cannot: with
+ * the flip required to gain 0.1 at once, bunny00 -> 5,110 seed 11 and casting -> 1,588 seed 9
+ * kept Q 0.466 at such a star, and with -0.2 they end at 0.581 and 0.660, while the other 154
+ * runs of 13 inputs kept their Qmin), a and b keep a valence of at least 4, the new triangles face
  * the way the old ones did, vx is not already an edge, and the midpoint of vx is within 5 % of
  * its length of the input (or no farther than ab's).  That fidelity guard is looser than
  * `valence_flips()`'s 1 %: the one case seen (bunny00 -> 5,000, seed 4: Q 0.46 left by the 1 %
@@ -676,7 +680,7 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
       worst_star = (std::min)(worst_star, shape(get(vpm, source(h, out)), get(vpm, v), get(vpm, target(next(h, out), out))));
     if(!(worst_star < 0.65)) continue;
     halfedge_descriptor best_edge = boost::graph_traits<PolygonMesh>::null_halfedge();
-    double best_shape = worst_star + 0.1;
+    double best_shape = worst_star - 0.2;
     for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
       const halfedge_descriptor e = next(next(h, out), out);   // b -> a, opposite v in its face
       if(CGAL::is_border_edge(e, out)) continue;
