@@ -111,7 +111,6 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
   typedef typename Kernel::Vector_3 Vector;
   const face_descriptor null_face = boost::graph_traits<PolygonMesh>::null_face();
   const halfedge_descriptor null_halfedge = boost::graph_traits<PolygonMesh>::null_halfedge();
-  auto cross = Kernel().construct_cross_product_vector_3_object();
 
   // ---- numbering (the parallel loops below write into vectors only)
   std::vector<vertex_descriptor> vertex_list;
@@ -437,7 +436,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
           if(CGAL::is_border(h, out)) continue;
           const Point& a = get(vpm, source(h, out));
           const Point& b = get(vpm, target(next(h, out), out));
-          if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return false;
+          if(!keeps_facing<Kernel>(a, b, old, p)) return false;
         }
         return worst_score(v, p) >= (std::min)(before, floor);
       };

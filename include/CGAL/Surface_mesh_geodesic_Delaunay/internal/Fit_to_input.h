@@ -189,7 +189,7 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         const Point& a = get(vpm, source(h, out));
         const Point& b = get(vpm, target(next(h, out), out));
-        if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) { turns_over = true; break; }
+        if(!keeps_facing<Kernel>(a, b, old, p)) { turns_over = true; break; }
       }
       if(turns_over || worst_score(v, p) < (std::min)(before, floor)) continue;
       put(vpm, v, p);

@@ -93,6 +93,18 @@ double target_score(const typename Kernel::Point_3& a, const typename Kernel::Po
   return (std::min)(triangle_quality<Kernel>(a, b, c) / 0.6, smallest_angle<Kernel>(a, b, c) / (std::acos(-1.) / 6));
 }
 
+// does the triangle (a, v, b) still face the way it did when v moves from `old` to p (its
+// normal with p has a positive dot product with its normal with `old`)?  The guard of every
+// local move against folding a star
+template <class Kernel>
+bool keeps_facing(const typename Kernel::Point_3& a, const typename Kernel::Point_3& b,
+                  const typename Kernel::Point_3& old, const typename Kernel::Point_3& p)
+{
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  return CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0;
+}
+
 // the worst target_score() of the triangles around the vertex v of `out` with v at p
 template <class Kernel, class PolygonMesh, class OutputVpm>
 double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
@@ -112,14 +124,12 @@ double moved_star_score(const PolygonMesh& out, const OutputVpm& vpm,
                         typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
                         const typename Kernel::Point_3& old, const typename Kernel::Point_3& p, double allowed_gap2)
 {
-  typedef typename Kernel::Vector_3 Vector;
-  auto cross = Kernel().construct_cross_product_vector_3_object();
   double smallest = std::numeric_limits<double>::infinity(), gap = std::numeric_limits<double>::infinity();
   for(auto h : CGAL::halfedges_around_target(v, out)) {
     if(CGAL::is_border(h, out)) continue;
     const typename Kernel::Point_3& a = get(vpm, source(h, out));
     const typename Kernel::Point_3& b = get(vpm, target(next(h, out), out));
-    if(!(CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0)) return -1;
+    if(!keeps_facing<Kernel>(a, b, old, p)) return -1;
     smallest = (std::min)(smallest, target_score<Kernel>(a, p, b));
     gap = (std::min)(gap, CGAL::to_double(CGAL::squared_distance(old, typename Kernel::Triangle_3(a, p, b))));
   }
@@ -214,7 +224,7 @@ public:
   {
     typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
-    auto normal_with = [&](halfedge_descriptor h, const Point& p) { return face_normal_with(out, vpm_out, h, p); };
+    auto cross = Kernel().construct_cross_product_vector_3_object();
     for(vertex_descriptor v : vertices(out)) {
       if(halfedge(v, out) == boost::graph_traits<PolygonMesh>::null_halfedge() || CGAL::is_border(v, out)) continue;
       const Point old = get(vpm_out, v);
@@ -222,7 +232,7 @@ public:
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         const Point& a = get(vpm_out, source(h, out));
         const Point& b = get(vpm_out, target(next(h, out), out));
-        const double w = std::sqrt(CGAL::to_double(normal_with(h, old).squared_length()));
+        const double w = std::sqrt(CGAL::to_double(cross(Vector(a, old), Vector(a, b)).squared_length()));   // twice the area
         x += w * (CGAL::to_double(a.x()) + CGAL::to_double(b.x()) + CGAL::to_double(old.x())) / 3;
         y += w * (CGAL::to_double(a.y()) + CGAL::to_double(b.y()) + CGAL::to_double(old.y())) / 3;
         z += w * (CGAL::to_double(a.z()) + CGAL::to_double(b.z()) + CGAL::to_double(old.z())) / 3;
@@ -238,8 +248,7 @@ public:
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
         const Point& a = get(vpm_out, source(h, out));
         const Point& b = get(vpm_out, target(next(h, out), out));
-        const Vector n0 = normal_with(h, old), n1 = normal_with(h, moved);
-        if(!(CGAL::to_double(n0 * n1) > 0)) { ok = false; break; }
+        if(!keeps_facing<Kernel>(a, b, old, moved)) { ok = false; break; }
         before = (std::min)(before, triangle_shape<Kernel>(a, old, b));
         after = (std::min)(after, triangle_shape<Kernel>(a, moved, b));
         edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
@@ -452,8 +461,7 @@ public:
         for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
           const Point& a = get(vpm_out, source(h, out));
           const Point& b = get(vpm_out, target(next(h, out), out));
-          const Vector n0 = cross(Vector(a, old), Vector(a, b)), n1 = cross(Vector(a, p), Vector(a, b));
-          if(!(CGAL::to_double(n0 * n1) > 0)) return false;
+          if(!keeps_facing<Kernel>(a, b, old, p)) return false;
           quality += triangle_quality<Kernel>(a, p, b);
           const double score = target_score<Kernel>(a, p, b);
           if(score < reject_below) return false;
@@ -527,7 +535,6 @@ public:
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
     auto start = get(CGAL::dynamic_vertex_property_t<Point>(), out);
     for(vertex_descriptor v : vertices(out)) put(start, v, get(vpm_out, v));
-    auto normal_with = [&](halfedge_descriptor h, const Point& p) { return face_normal_with(out, vpm_out, h, p); };
     auto within_fidelity = [&](vertex_descriptor v, const Point&, const Point&) {
       const Point& p = get(vpm_out, v);   // (the new place: CGAL asks once it is written)
       double gap = std::numeric_limits<double>::infinity(), edge_sum = 0;
@@ -553,7 +560,7 @@ public:
       // does the star with the vertex at q face the way it does with the vertex at `now`?
       auto keeps_orientation = [&](const Point& q) {
         for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out))
-          if(!(CGAL::to_double(normal_with(h, now) * normal_with(h, q)) > 0)) return false;
+          if(!keeps_facing<Kernel>(get(vpm_out, source(h, out)), get(vpm_out, target(next(h, out), out)), now, q)) return false;
         return true;
       };
       // (by a walk over the input from the face of its start: it stays on that sheet)
@@ -602,17 +609,6 @@ public:
   }
 
 private:
-  // the normal of the face of h in `out` (h's target is the moving vertex) with `p` in place of
-  // that vertex
-  template <class PolygonMesh, class OutputVpm>
-  static Vector face_normal_with(const PolygonMesh& out, const OutputVpm& vpm_out,
-                                 typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const Point& p)
-  {
-    const Point& a = get(vpm_out, source(h, out));
-    const Point& b = get(vpm_out, target(next(h, out), out));
-    return Kernel().construct_cross_product_vector_3_object()(Vector(a, p), Vector(a, b));   // the face runs a -> v -> b
-  }
-
   Tree m_tree;
   double m_fidelity;
   const TriangleMesh& m_tm;
