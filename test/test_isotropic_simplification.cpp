@@ -22,6 +22,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -1111,7 +1112,8 @@ TEST(Output_optimisation, the_peaks_pass_measures_the_input_inside_its_faces)
 // the faces around that corner the walk stops there, short of the nearest face.  On the output
 // of bunny00 -> 2,000 (seed 1), the 4 points of each face a quarter of the way from a corner to
 // the other two, to the centroid and to the opposite edge's midpoint; measured: 546 of 15,984
-// stop short without (up to 610 times the distance), 2 with.  Asserted: with the corners, at
+// stop short without (up to 610 times the distance), 2 with (549, 4,217 times, and 2 on the
+// output of session 25).  Asserted: with the corners, at
 // most 1 % stop short, and at most a fifth as many as without.
 TEST(Output_optimisation, walks_through_corners_reach_the_nearest_input_face)
 {
@@ -1120,6 +1122,7 @@ TEST(Output_optimisation, walks_through_corners_reach_the_nearest_input_face)
   SMGD::isotropic_simplification(m, out, P::number_of_vertices(2000).random_seed(1u));
   typedef SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> Input;
   const Input input(m, get(CGAL::vertex_point, m));
+  const double diagonal = smgd_support::bbox_diagonal(m);
   std::size_t trials = 0, short_with = 0, short_without = 0;
   double worst_ratio = 1;
   for(auto f : faces(out)) {
@@ -1135,7 +1138,11 @@ TEST(Output_optimisation, walks_through_corners_reach_the_nearest_input_face)
       at = start;
       const double without = CGAL::squared_distance(q, input.closest_point_near(q, at, false));
       ++trials;
-      EXPECT_GE(with, exact * (1 - 1e-9) - 1e-30);
+      // (the walk and the tree find the foot by different formulas in double: within rounding of
+      // each other, a few ulps of the coordinates; 1e-12 of the diagonal bounds that with a wide
+      // margin, far below the shortfalls counted here.  Seen: a point 1.1e-7 from the input, its
+      // two squared distances 1.29162e-14 apart by more than 1e-9 of themselves)
+      EXPECT_GE(std::sqrt(with), std::sqrt(exact) - 1e-12 * diagonal);
       if(with > exact * (1 + 1e-6) + 1e-30) ++short_with;
       if(without > exact * (1 + 1e-6) + 1e-30) {
         ++short_without;
@@ -1242,17 +1249,122 @@ TEST(Output_optimisation, a_flat_star_of_three_gets_a_fourth_edge_a_tip_does_not
   EXPECT_EQ(SMGD::internal::valence_3_flips(tip, get(CGAL::vertex_point, tip), K(), on_tip), 0u);
 }
 
-// The same on a real output: bunny00 -> 5,110 (seed 11) leaves an interior star of three
-// triangles (Q 0.466) whose best flip is 0.1-0.2 worse at once (in triangle_shape()); taken,
-// the worst-triangle pass that follows makes the star of four good enough.  Measured: Qmin 0.466
-// with the flip required to gain 0.1 at once, 0.581 now; asserted: above 0.55.
+// The valence flips' crease guard (internal::flip_adds_no_crease()), on a quad whose diagonal ab
+// is a ridge line: a short ridge ab flipped to the long diagonal cd across it makes the crease
+// sharper (twice atan(t) between the new triangles' normals against twice atan(t / 2)), a long
+// ridge flipped to the short diagonal makes it flatter.  Refused where the new crease is over
+// 20 degrees and sharper than the old one, taken otherwise
+TEST(Flip_guards, a_valence_flip_makes_no_sharper_crease)
+{
+  const double max_crease = 20 * std::acos(-1.) / 180;
+  auto short_ridge = [](double t) {   // a, b on the ridge (2 apart), c, d below it, 4 apart
+    return std::array<Point, 4>{Point(2, 1, 0), Point(2, -1, 0), Point(0, 0, -t), Point(4, 0, -t)};
+  };
+  auto flip_guard = [&](const std::array<Point, 4>& q) {
+    return SMGD::internal::flip_adds_no_crease<K>(q[0], q[1], q[2], q[3], max_crease);
+  };
+  // the quads are oriented as the guards expect: (a, b, c) and (b, a, d) face the same way
+  for(double t : {0.1, 0.3})
+    ASSERT_TRUE((SMGD::internal::flip_keeps_orientation<K>(short_ridge(t)[0], short_ridge(t)[1], short_ridge(t)[2], short_ridge(t)[3])));
+  EXPECT_TRUE(flip_guard(short_ridge(0.1)));    // 5.7 -> 11.4 degrees: under 20
+  EXPECT_FALSE(flip_guard(short_ridge(0.3)));   // 17.1 -> 33.4 degrees
+  // the other way round: the long ridge (c, d) flipped to the short diagonal is always taken
+  const std::array<Point, 4> q = short_ridge(0.3);
+  EXPECT_TRUE(flip_guard({q[2], q[3], q[1], q[0]}));
+  // a flat quad: no crease either way
+  EXPECT_TRUE(flip_guard({Point(0, 0, 0), Point(2, 0, 0), Point(1, 1, 0), Point(1, -1, 0)}));
+}
+
+// Relaxation steps fold no triangle onto a neighbour: keeps_facing() sees each triangle of a
+// moving vertex's star alone, so a triangle could tilt by almost 90 degrees and close onto the
+// face beyond its rim (measured without internal::folds_onto_neighbours() in step(): the interior
+// edges whose faces are more than 150 degrees apart went 0 -> 1 in the first step on elephant ->
+// 600 seed 3, 0 -> 1 in the second on elephant -> 1,000 seed 2, 6 -> 8 in the first on cow ->
+// 2,000 seed 1).  The rounds of valence flips and steps, as the library runs them (without the
+// undoing of flips that make the output intersect itself), from the raw output
+TEST(Output_optimisation, relaxation_steps_fold_no_triangle_onto_a_neighbour)
+{
+  auto folds = [](const Mesh& out) {
+    std::size_t n = 0;
+    for(auto e : edges(out)) {
+      const auto h = halfedge(e, out);
+      if(CGAL::is_border_edge(h, out)) continue;
+      const auto n1 = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, out), out);
+      const auto n2 = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, out), out), out);
+      if(n1 * n2 < -0.866) ++n;   // cos 150 degrees
+    }
+    return n;
+  };
+  struct Case { const char* mesh; std::size_t vertices; unsigned seed; };
+  for(const Case c : {Case{"elephant", 600, 3u}, Case{"elephant", 1000, 2u}, Case{"cow", 2000, 1u}}) {
+    SCOPED_TRACE(std::string(c.mesh) + " -> " + std::to_string(c.vertices));
+    const Mesh& m = cached_mesh(c.mesh);
+    Mesh out;
+    SMGD::isotropic_simplification(m, out, P::number_of_vertices(c.vertices).random_seed(c.seed).number_of_relaxation_steps(std::size_t(0)));
+    SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> relaxation(m, get(CGAL::vertex_point, m));
+    auto vpm = get(CGAL::vertex_point, out);
+    for(int k = 0; k < 3; ++k) {
+      SMGD::internal::valence_flips(out, vpm, 10, K(), [&relaxation](const Point& p) {
+        return relaxation.squared_distance_to_input(p);
+      });
+      const std::size_t before = folds(out);
+      relaxation.step(out, vpm);
+      EXPECT_LE(folds(out), before) << "step " << k;
+    }
+  }
+}
+
+// valence_3_flips() takes the best flip of a star of three even when it is worse at once (by up
+// to 0.2 in triangle_shape()): the worst-triangle treatment that follows can make a star of
+// four good, where no position makes a flat star of three good.  A star of three at the centre
+// of an equilateral triangle (worst shape 0.6), whose three corners across its edges lie 1.5
+// from them: each flip gives 0.514 at once.  (The case that set it: bunny00 -> 5,110 seed 11
+// kept Q 0.466 at such a star with the flip required to gain 0.1, 0.581 with -0.2; since session
+// 25's valence flips no such star is left there, or in 156 runs of 13 inputs.)
 TEST(Output_optimisation, a_star_of_three_is_flipped_even_when_the_flip_alone_is_worse)
+{
+  const double r = 1 / std::sqrt(3.), inradius = r / 2, out = 1.5;   // side 1
+  std::vector<Point> points(1, Point(0, 0, 0));   // v
+  const double pi = std::acos(-1.);
+  for(int k = 0; k < 3; ++k) points.push_back(Point(r * std::cos(pi / 2 + 2 * pi * k / 3), r * std::sin(pi / 2 + 2 * pi * k / 3), 0));
+  for(int k = 0; k < 3; ++k) {   // across the edge (k, k + 1): on the ray through its midpoint
+    const double angle = pi / 2 + 2 * pi * k / 3 + pi / 3;
+    points.push_back(Point((inradius + out) * std::cos(angle), (inradius + out) * std::sin(angle), 0));
+  }
+  Mesh star;
+  std::vector<vertex_descriptor> vs;
+  for(const Point& p : points) vs.push_back(star.add_vertex(p));
+  for(int k = 0; k < 3; ++k) {
+    const vertex_descriptor a = vs[1 + k], b = vs[1 + (k + 1) % 3];
+    ASSERT_TRUE(star.add_face(a, b, vs[0]).is_valid());
+    ASSERT_TRUE(star.add_face(b, a, vs[4 + k]).is_valid());
+  }
+  auto shape = [&](vertex_descriptor x, vertex_descriptor y, vertex_descriptor z) {
+    return SMGD::internal::triangle_shape<K>(star.point(x), star.point(y), star.point(z));
+  };
+  EXPECT_NEAR(shape(vs[1], vs[2], vs[0]), 0.6, 1e-9);
+  // the flip of the first edge, (v, x, b) and (x, v, a), as the function would make it
+  EXPECT_NEAR((std::min)(shape(vs[0], vs[4], vs[2]), shape(vs[4], vs[0], vs[1])), 0.514, 0.001);
+  auto on_plane = [](const Point& p) { return CGAL::square(CGAL::to_double(p.z())); };
+  EXPECT_EQ(SMGD::internal::valence_3_flips(star, get(CGAL::vertex_point, star), K(), on_plane), 1u);
+  EXPECT_EQ(CGAL::halfedges_around_target(vs[0], star).size(), 4u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(star));
+}
+
+// The valence flips' 5 % fidelity guard with the crease guard (internal::valence_flips()), against
+// the 1 % one: over 12 runs of bunny00 -> 5,000-5,121 the mean Qavg went from 0.9022-0.9054 to
+// 0.9114-0.9149; this run (bunny00 -> 5,110 seed 11), 0.9049 -> 0.9132, asserted above 0.909.
+// Its Qmin, 0.466 before session 24 (a star of three, above), 0.581 with session 24's valence-3
+// flips, is 0.660 now: asserted above 0.55
+TEST(Output_optimisation, valence_flips_where_the_surface_curves_raise_the_mean_shape)
 {
   const Mesh& m = cached_mesh("bunny00");
   Mesh out;
   const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(5110).random_seed(11u));
   ASSERT_TRUE(r.valid);
-  EXPECT_GT(smgd_bench::shape_quality(out).q_min, 0.55);
+  const smgd_bench::Mesh_quality q = smgd_bench::shape_quality(out);
+  EXPECT_GT(q.q_avg, 0.909);
+  EXPECT_GT(q.q_min, 0.55);
 }
 
 // The internal renumbering (faces along a Morton curve, vertices by first use) is a permutation of

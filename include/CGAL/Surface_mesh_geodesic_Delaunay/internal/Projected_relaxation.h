@@ -105,6 +105,50 @@ bool keeps_facing(const typename Kernel::Point_3& a, const typename Kernel::Poin
   return CGAL::to_double(cross(Vector(a, old), Vector(a, b)) * cross(Vector(a, p), Vector(a, b))) > 0;
 }
 
+// the cosine of the angle between the normals u and w (1 when one of them is zero: no fold)
+template <class Kernel>
+double cosine_between(const typename Kernel::Vector_3& u, const typename Kernel::Vector_3& w)
+{
+  const double l = std::sqrt(CGAL::to_double(u.squared_length()) * CGAL::to_double(w.squared_length()));
+  return l > 0 ? CGAL::to_double(u * w) / l : 1.;
+}
+
+// does moving the interior vertex v of `out` from `old` to p fold its star onto the surface
+// around it: does a triangle of the star end more than 150 degrees from a neighbour (across a
+// spoke or a rim edge) where it was not before?  keeps_facing() sees each triangle alone, so a
+// triangle may tilt by almost 90 degrees and close onto the face beyond its rim (seen on
+// casting -> 1,610 seed 11: three triangles turned 172-177 degrees by relaxation steps next to
+// samples the repair added, Q 0.229 at the end)
+template <class Kernel, class PolygonMesh, class OutputVpm>
+bool folds_onto_neighbours(const PolygonMesh& out, const OutputVpm& vpm,
+                           typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
+                           const typename Kernel::Point_3& old, const typename Kernel::Point_3& p)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename Kernel::Vector_3 Vector;
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  const double fold = -0.866;   // cos 150 degrees
+  for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+    // the star's triangle (a, v, b), then the one after it around v, (b, v, c)
+    const halfedge_descriptor spoke = next(h, out), rim = next(spoke, out);   // v -> b, b -> a
+    const auto& a = get(vpm, source(h, out));
+    const auto& b = get(vpm, target(spoke, out));
+    const Vector n_old = cross(Vector(a, old), Vector(a, b)), n_new = cross(Vector(a, p), Vector(a, b));
+    if(!CGAL::is_border_edge(rim, out)) {
+      const auto& x = get(vpm, target(next(opposite(rim, out), out), out));
+      const Vector beyond = cross(Vector(a, b), Vector(a, x));   // the face (b, a, x) does not move
+      if(cosine_between<Kernel>(n_new, beyond) < fold && !(cosine_between<Kernel>(n_old, beyond) < fold)) return true;
+    }
+    const halfedge_descriptor back = opposite(spoke, out);   // b -> v
+    if(!CGAL::is_border(back, out)) {
+      const auto& c = get(vpm, target(next(back, out), out));
+      const Vector m_old = cross(Vector(b, old), Vector(b, c)), m_new = cross(Vector(b, p), Vector(b, c));
+      if(cosine_between<Kernel>(n_new, m_new) < fold && !(cosine_between<Kernel>(n_old, m_old) < fold)) return true;
+    }
+  }
+  return false;
+}
+
 // the worst target_score() of the triangles around the vertex v of `out` with v at p
 template <class Kernel, class PolygonMesh, class OutputVpm>
 double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
@@ -240,8 +284,9 @@ public:
       }
       if(!(wsum > 0)) continue;
       const Point moved = m_tree.closest_point(Point(x / wsum, y / wsum, z / wsum));
-      // refused: a fold, a jump (to another sheet of a thin part) longer than half the mean
-      // incident edge, or a worst incident triangle made worse below 1/2
+      // refused: a fold (of a triangle, or onto a neighbour), a jump (to another sheet of a thin
+      // part) longer than half the mean incident edge, or a worst incident triangle made worse
+      // below 1/2
       double before = 1, after = 1, edge_sum = 0;
       std::size_t degree = 0;
       bool ok = true;
@@ -254,7 +299,7 @@ public:
         edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(a, old)));
         ++degree;
       }
-      if(!ok || degree == 0) continue;
+      if(!ok || degree == 0 || folds_onto_neighbours<Kernel>(out, vpm_out, v, old, moved)) continue;
       const double mean_edge = edge_sum / double(degree);
       if(CGAL::to_double(CGAL::squared_distance(old, moved)) > CGAL::square(0.5 * mean_edge)) continue;
       if(after < before && after < 0.5) continue;
@@ -640,6 +685,22 @@ bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kern
   return !(new_gap > (std::max)(old_gap, slack * slack * CGAL::to_double(CGAL::squared_distance(pc, pd))));
 }
 
+// ... and, for the valence flips, the new edge is no sharper a crease than the old one was, or
+// than `max_angle` (radians) between its two triangles' normals: the 5 % fidelity guard lets a
+// flip cut across a crease, which the old edge followed (a degenerate old triangle sets no bound:
+// the flip may be what mends it)
+template <class Kernel>
+bool flip_adds_no_crease(const typename Kernel::Point_3& pa, const typename Kernel::Point_3& pb,
+                         const typename Kernel::Point_3& pc, const typename Kernel::Point_3& pd, double max_angle)
+{
+  auto cross = Kernel().construct_cross_product_vector_3_object();
+  const typename Kernel::Vector_3 n1 = cross(pb - pa, pc - pa), n2 = cross(pa - pb, pd - pb);
+  if(!(CGAL::to_double(n1.squared_length()) > 0 && CGAL::to_double(n2.squared_length()) > 0)) return true;
+  const double old_cosine = cosine_between<Kernel>(n1, n2);
+  const double new_cosine = cosine_between<Kernel>(cross(pd - pc, pb - pc), cross(pc - pd, pa - pd));
+  return new_cosine >= (std::min)(old_cosine, std::cos(max_angle));
+}
+
 /*
  * Interior vertices of valence 3 in a flat part: there their three triangles cannot all be good
  * (the angles at v sum to about 2 pi, so each triangle has another angle of at most 30 degrees
@@ -654,9 +715,8 @@ bool flip_keeps_fidelity(const typename Kernel::Point_3& pa, const typename Kern
  * kept Q 0.466 at such a star, and with -0.2 they end at 0.581 and 0.660, while the other 154
  * runs of 13 inputs kept their Qmin), a and b keep a valence of at least 4, the new triangles face
  * the way the old ones did, vx is not already an edge, and the midpoint of vx is within 5 % of
- * its length of the input (or no farther than ab's).  That fidelity guard is looser than
- * `valence_flips()`'s 1 %: the one case seen (bunny00 -> 5,000, seed 4: Q 0.46 left by the 1 %
- * guard) needed 1.7 % (0.03 % of the diagonal).  Returns the number of flips.
+ * its length of the input (or no farther than ab's; the case that set it, bunny00 -> 5,000
+ * seed 4 with Q 0.46 left, needed 1.7 %, 0.03 % of the diagonal).  Returns the number of flips.
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
@@ -706,10 +766,20 @@ std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel
  * ab with opposite corners c, d is flipped to cd when that lowers the sum of the squared
  * valence excesses of a, b, c, d, when cd is not already an edge (the topology stays), and
  * when the two new triangles face the way the old ones did and, if worse than the old ones,
- * still have a shape above 0.4, and when the new edge's midpoint is no farther from the input
- * than the old one's (up to 1 % of the edge).  Sweeps the edges in order until none flips (at most
- * `max_sweeps`).
- * Returns the number of flips.
+ * still have a shape above 0.4, when the new edge's midpoint is no farther from the input than
+ * the old one's (up to 5 % of the edge), and when the new edge is no sharper a crease than the
+ * old one, or than 20 degrees.  Sweeps the edges in order until none flips (at most
+ * `max_sweeps`).  Returns the number of flips.
+ *
+ * The fidelity guard was 1 %, which refuses most flips where the surface curves: a longer new
+ * edge's midpoint lies farther below it.  With 5 % and the crease guard, over 13 inputs and two
+ * sets of six runs each (one thread; benchmark/README.md, session 25), the mean Qavg went
+ * 0.8875 -> 0.8933 and 0.8883 -> 0.8939 (bunny00 -> 5,000 +0.010), the certified Hausdorff
+ * distance 0.975 and 0.999 times what it was (geometric mean; armadillo 0.64 and 0.90 times,
+ * Laurana50k 1.14 and 1.28), with 1 and 1 runs of the closed inputs under Qmin 0.6 (before: 0
+ * and 2; now casting -> 1,522 seed 3, Q 0.344 on a crease, and armadillo -> 2,077 seed 8, 0.574
+ * at the tip of an ear).  Without the crease guard, casting -> 1,544 seed 5 and -> 1,599 seed 10
+ * ended at Q 0.191 and 0.311, new creases the relaxation then folded.
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t max_sweeps, const Kernel&,
@@ -732,6 +802,7 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
   auto target_valence = [&](vertex_descriptor v) { return get(target_of, v); };
   auto valence = [&](vertex_descriptor v) { return get(valence_of, v); };
   auto shape = [](const Point& a, const Point& b, const Point& c) { return triangle_shape<Kernel>(a, b, c); };
+  const double max_crease = 20 * std::acos(-1.) / 180;
   std::size_t flips = 0;
   for(std::size_t sweep = 0; sweep < max_sweeps; ++sweep) {
     std::size_t this_sweep = 0;
@@ -761,7 +832,8 @@ std::size_t valence_flips(PolygonMesh& out, const OutputVpm& vpm, std::size_t ma
       if(!flip_keeps_orientation<Kernel>(pa, pb, pc, pd)) continue;
       // the relaxation that follows restores most shapes, but not a triangle made much worse
       if(worst_new < worst_old && worst_new < 0.4) continue;
-      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.01)) continue;
+      if(!flip_keeps_fidelity<Kernel>(pa, pb, pc, pd, squared_distance_to_input, 0.05)) continue;
+      if(!flip_adds_no_crease<Kernel>(pa, pb, pc, pd, max_crease)) continue;
       CGAL::Euler::flip_edge(h, out);
       if(flipped) flipped->push_back(h);
       put(valence_of, a, va - 1); put(valence_of, b, vb - 1);
