@@ -716,7 +716,10 @@ bool flip_adds_no_crease(const typename Kernel::Point_3& pa, const typename Kern
  * runs of 13 inputs kept their Qmin), a and b keep a valence of at least 4, the new triangles face
  * the way the old ones did, vx is not already an edge, and the midpoint of vx is within 5 % of
  * its length of the input (or no farther than ab's; the case that set it, bunny00 -> 5,000
- * seed 4 with Q 0.46 left, needed 1.7 %, 0.03 % of the diagonal).  Returns the number of flips.
+ * seed 4 with Q 0.46 left, needed 1.7 %, 0.03 % of the diagonal).  Since the valence flips'
+ * guard is 5 % too (session 25) no such star was left in those 156 runs: the rule is kept for
+ * the flat stars of three the other flips leave (the test builds one).  Returns the number of
+ * flips.
  */
 template <class PolygonMesh, class OutputVpm, class Kernel, class SquaredDistanceToInput>
 std::size_t valence_3_flips(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
