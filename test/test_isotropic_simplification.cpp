@@ -1275,6 +1275,43 @@ TEST(Flip_guards, a_valence_flip_makes_no_sharper_crease)
   EXPECT_TRUE(flip_guard({Point(0, 0, 0), Point(2, 0, 0), Point(1, 1, 0), Point(1, -1, 0)}));
 }
 
+// the interior edges of `out` whose two faces are more than 150 degrees apart (folds), counted
+// with PMP's face normals, independently of the library's guards
+std::size_t number_of_folds(const Mesh& out)
+{
+  std::size_t n = 0;
+  for(auto e : edges(out)) {
+    const auto h = halfedge(e, out);
+    if(CGAL::is_border_edge(h, out)) continue;
+    const auto n1 = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, out), out);
+    const auto n2 = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, out), out), out);
+    if(n1 * n2 < -0.866) ++n;   // cos 150 degrees
+  }
+  return n;
+}
+
+typedef SMGD::internal::Projected_relaxation<Mesh, boost::property_map<Mesh, CGAL::vertex_point_t>::const_type, K> Relaxation;
+
+// the raw output of m -> `vertices` with `seed`, then the library's three rounds of valence flips
+// and relaxation steps (without the undoing of flips that make the output intersect itself);
+// the number_of_folds() before and after each step go to `folds_around_steps` if given
+Mesh after_the_relaxation_rounds(const Mesh& m, const Relaxation& relaxation, std::size_t vertices, unsigned seed,
+                                 std::vector<std::pair<std::size_t, std::size_t> >* folds_around_steps = nullptr)
+{
+  Mesh out;
+  SMGD::isotropic_simplification(m, out, P::number_of_vertices(vertices).random_seed(seed).number_of_relaxation_steps(std::size_t(0)));
+  auto vpm = get(CGAL::vertex_point, out);
+  for(int k = 0; k < 3; ++k) {
+    SMGD::internal::valence_flips(out, vpm, 10, K(), [&relaxation](const Point& p) {
+      return relaxation.squared_distance_to_input(p);
+    });
+    const std::size_t before = folds_around_steps ? number_of_folds(out) : 0;
+    relaxation.step(out, vpm);
+    if(folds_around_steps) folds_around_steps->emplace_back(before, number_of_folds(out));
+  }
+  return out;
+}
+
 // Relaxation steps fold no triangle onto a neighbour: keeps_facing() sees each triangle of a
 // moving vertex's star alone, so a triangle could tilt by almost 90 degrees and close onto the
 // face beyond its rim (measured without internal::folds_onto_neighbours() in step(): the interior
@@ -1284,34 +1321,83 @@ TEST(Flip_guards, a_valence_flip_makes_no_sharper_crease)
 // undoing of flips that make the output intersect itself), from the raw output
 TEST(Output_optimisation, relaxation_steps_fold_no_triangle_onto_a_neighbour)
 {
-  auto folds = [](const Mesh& out) {
-    std::size_t n = 0;
-    for(auto e : edges(out)) {
-      const auto h = halfedge(e, out);
-      if(CGAL::is_border_edge(h, out)) continue;
-      const auto n1 = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, out), out);
-      const auto n2 = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, out), out), out);
-      if(n1 * n2 < -0.866) ++n;   // cos 150 degrees
-    }
-    return n;
-  };
   struct Case { const char* mesh; std::size_t vertices; unsigned seed; };
   for(const Case c : {Case{"elephant", 600, 3u}, Case{"elephant", 1000, 2u}, Case{"cow", 2000, 1u}}) {
     SCOPED_TRACE(std::string(c.mesh) + " -> " + std::to_string(c.vertices));
     const Mesh& m = cached_mesh(c.mesh);
-    Mesh out;
-    SMGD::isotropic_simplification(m, out, P::number_of_vertices(c.vertices).random_seed(c.seed).number_of_relaxation_steps(std::size_t(0)));
-    SMGD::internal::Projected_relaxation<Mesh, decltype(get(CGAL::vertex_point, m)), K> relaxation(m, get(CGAL::vertex_point, m));
-    auto vpm = get(CGAL::vertex_point, out);
-    for(int k = 0; k < 3; ++k) {
-      SMGD::internal::valence_flips(out, vpm, 10, K(), [&relaxation](const Point& p) {
-        return relaxation.squared_distance_to_input(p);
-      });
-      const std::size_t before = folds(out);
-      relaxation.step(out, vpm);
-      EXPECT_LE(folds(out), before) << "step " << k;
-    }
+    const Relaxation relaxation(m, get(CGAL::vertex_point, m));
+    std::vector<std::pair<std::size_t, std::size_t> > folds;
+    after_the_relaxation_rounds(m, relaxation, c.vertices, c.seed, &folds);
+    ASSERT_EQ(folds.size(), 3u);
+    for(int k = 0; k < 3; ++k) EXPECT_LE(folds[k].second, folds[k].first) << "step " << k;
   }
+}
+
+// The fold guard of the moves (internal::star_stays_unfolded()) on two triangles (a, v, b) and
+// (a, b, x) across the edge ab, the x axis: with v at angle psi about that axis and x at phi
+// (both measured from the plane z = 0, on either side), the faces' normals are psi + phi apart.
+// At phi = 120 degrees, v turned 40 degrees towards x folds the star onto (a, b, x) (160 degrees)
+// though each triangle keeps facing its way (keeps_facing(): 40 < 90 degrees); turned away it
+// does not; a star folded already may move if it makes no new fold
+TEST(Fold_guards, a_move_may_not_fold_a_triangle_onto_its_neighbour)
+{
+  const double degree = std::acos(-1.) / 180;
+  auto v_at = [&](double psi) { return Point(0.5, 0.8 * std::cos(psi * degree), 0.8 * std::sin(psi * degree)); };
+  Mesh two;
+  const vertex_descriptor a = two.add_vertex(Point(0, 0, 0)), b = two.add_vertex(Point(1, 0, 0));
+  const vertex_descriptor v = two.add_vertex(v_at(0));
+  const vertex_descriptor x = two.add_vertex(Point(0.5, -0.8 * std::cos(120 * degree), 0.8 * std::sin(120 * degree)));
+  ASSERT_TRUE(two.add_face(a, v, b).is_valid());
+  ASSERT_TRUE(two.add_face(a, b, x).is_valid());
+  auto vpm = get(CGAL::vertex_point, two);
+  auto angle_between_faces = [&](const Point& p) {
+    const K::Vector_3 n1 = CGAL::cross_product(p - two.point(a), two.point(b) - two.point(a));
+    const K::Vector_3 n2 = CGAL::cross_product(two.point(b) - two.point(a), two.point(x) - two.point(a));
+    return std::acos(n1 * n2 / std::sqrt(n1.squared_length() * n2.squared_length())) / degree;
+  };
+  ASSERT_NEAR(angle_between_faces(v_at(0)), 120, 1e-9);
+  ASSERT_NEAR(angle_between_faces(v_at(40)), 160, 1e-9);
+  ASSERT_NEAR(angle_between_faces(v_at(-40)), 80, 1e-9);
+  auto guard = [&](double from, double to) {
+    return SMGD::internal::star_stays_unfolded<K>(two, vpm, v, v_at(from), v_at(to));
+  };
+  EXPECT_TRUE((SMGD::internal::keeps_facing<K>(two.point(a), two.point(b), v_at(0), v_at(40))));
+  EXPECT_FALSE(guard(0, 40));    // 120 -> 160 degrees
+  EXPECT_TRUE(guard(0, 25));     // 145 degrees
+  EXPECT_TRUE(guard(0, -40));    // 80 degrees
+  EXPECT_TRUE(guard(40, 35));    // folded before (160 -> 155 degrees)
+  EXPECT_FALSE(guard(0, 100));   // v's triangle turned by 100 degrees: over (keeps_facing())
+}
+
+// The uniform sweep refuses the moves that fold a triangle onto a neighbour, both CGAL's
+// relaxation moves (allow_move_functor) and the projections onto the input after it.  Measured
+// without internal::folds_onto_neighbours() in umbrella_relaxation(), after the three rounds of
+// valence flips and steps: bunny00 -> 300 seed 1 went 0 -> 1 fold, cow -> 300 seed 1 4 -> 5,
+// handle -> 500 seed 2 0 -> 1; with it 0, 4 and 0
+TEST(Output_optimisation, the_umbrella_sweep_folds_no_triangle_onto_a_neighbour)
+{
+  struct Case { const char* mesh; std::size_t vertices; unsigned seed; };
+  for(const Case c : {Case{"bunny00", 300, 1u}, Case{"cow", 300, 1u}, Case{"handle", 500, 2u}}) {
+    SCOPED_TRACE(std::string(c.mesh) + " -> " + std::to_string(c.vertices));
+    const Mesh& m = cached_mesh(c.mesh);
+    const Relaxation relaxation(m, get(CGAL::vertex_point, m));
+    Mesh out = after_the_relaxation_rounds(m, relaxation, c.vertices, c.seed);
+    const std::size_t before = number_of_folds(out);
+    EXPECT_GT(relaxation.umbrella_relaxation(out, get(CGAL::vertex_point, out), 10, 0.05), 0u);
+    EXPECT_LE(number_of_folds(out), before);
+  }
+}
+
+// The fit to the input and the peaks pass refuse the moves that fold a triangle onto a
+// neighbour (internal::star_stays_unfolded()): on armadillo -> 2,077 seed 8 such a fold at an
+// ear tip was left with a thin triangle, Qmin 0.574 (session 25); with the guard 0.631
+TEST(Output_optimisation, the_fit_folds_no_triangle_onto_a_neighbour_at_an_ear_tip)
+{
+  const Mesh& m = cached_mesh("armadillo");
+  Mesh out;
+  const auto r = SMGD::isotropic_simplification(m, out, P::number_of_vertices(2077).random_seed(8u));
+  ASSERT_TRUE(r.valid);
+  EXPECT_GT(smgd_bench::shape_quality(out).q_min, 0.6);
 }
 
 // valence_3_flips() takes the best flip of a star of three even when it is worse at once (by up

@@ -54,7 +54,8 @@ namespace internal {
  * track for a border vertex, from half the star's
  * distance, halved when no direction gains, stopped once the star is under the threshold: going
  * on to the star's own minimum cost Qavg 0.001-0.002 more for no lower peak): a trial point is
- * refused when it turns a triangle of the star over, lies farther than `clamp` mean star edges
+ * refused when it turns a triangle of the star over or folds one onto a neighbour
+ * (star_stays_unfolded()), lies farther than `clamp` mean star edges
  * from the start, or brings the worst `target_score()` of the star under the smaller of its start
  * value and `floor`.  At most `rounds` rounds, each after one that moved.  Vertices of faces that
  * then intersect another face go back to where they were before this pass.
@@ -432,13 +433,7 @@ std::size_t lower_deviation_peaks(PolygonMesh& out, const OutputVpm& vpm, const 
       const double before = worst_score(v, old);
       auto acceptable = [&](const Point& p) {
         if(CGAL::to_double(CGAL::squared_distance(p, old)) > CGAL::square(clamp * frame.mean_edge)) return false;
-        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-          if(CGAL::is_border(h, out)) continue;
-          const Point& a = get(vpm, source(h, out));
-          const Point& b = get(vpm, target(next(h, out), out));
-          if(!keeps_facing<Kernel>(a, b, old, p)) return false;
-        }
-        return worst_score(v, p) >= (std::min)(before, floor);
+        return star_stays_unfolded<Kernel>(out, vpm, v, old, p) && worst_score(v, p) >= (std::min)(before, floor);
       };
       // in 3D (the normal, two tangents), or for a border vertex both ways along its track
       const Vector direction[6] = {frame.normal, -frame.normal, frame.t1, -frame.t1, frame.t2, -frame.t2};

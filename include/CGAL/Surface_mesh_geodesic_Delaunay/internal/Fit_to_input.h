@@ -83,7 +83,9 @@ std::size_t undo_intersecting_moves(PolygonMesh& out, const OutputVpm& vpm,
  * sample (`start`, per point): the nearest face of that vertex's star, then across edges while
  * a neighbour face is nearer.  Unlike a closest-point search this cannot match a point to
  * another sheet of a thin part.  A move is refused when it turns an incident triangle over or
- * brings the worst `target_score()` of the vertex's star under the smaller of its start value
+ * folds one onto a neighbour (star_stays_unfolded(); with this and the same guard in
+ * lower_deviation_peaks(), armadillo -> 2,077 seed 8 ends at Qmin 0.631, where a fold at an ear
+ * tip left 0.574), or brings the worst `target_score()` of the vertex's star under the smaller of its start value
  * and `floor`, and then half and a quarter of the offset are tried; border vertices stay.
  * Vertices of faces that then intersect another face go back (the output is checked with
  * PMP::self_intersections, at most 4 rounds).  The matching runs on `threads` threads, the
@@ -185,13 +187,7 @@ std::size_t fit_to_input(PolygonMesh& out, const OutputVpm& vpm, const Kernel&,
     bool accepted = false;
     for(double part = 1; part > 0.2 && !accepted; part *= 0.5) {
       const Point p = old + (part * offset) * frame.normal;
-      bool turns_over = false;
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
-        const Point& a = get(vpm, source(h, out));
-        const Point& b = get(vpm, target(next(h, out), out));
-        if(!keeps_facing<Kernel>(a, b, old, p)) { turns_over = true; break; }
-      }
-      if(turns_over || worst_score(v, p) < (std::min)(before, floor)) continue;
+      if(!star_stays_unfolded<Kernel>(out, vpm, v, old, p) || worst_score(v, p) < (std::min)(before, floor)) continue;
       put(vpm, v, p);
       accepted = true;
     }

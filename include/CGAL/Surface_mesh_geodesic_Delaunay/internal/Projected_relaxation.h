@@ -113,12 +113,35 @@ double cosine_between(const typename Kernel::Vector_3& u, const typename Kernel:
   return l > 0 ? CGAL::to_double(u * w) / l : 1.;
 }
 
-// does moving the interior vertex v of `out` from `old` to p fold its star onto the surface
-// around it: does a triangle of the star end more than 150 degrees from a neighbour (across a
-// spoke or a rim edge) where it was not before?  keeps_facing() sees each triangle alone, so a
-// triangle may tilt by almost 90 degrees and close onto the face beyond its rim (seen on
-// casting -> 1,610 seed 11: three triangles turned 172-177 degrees by relaxation steps next to
-// samples the repair added, Q 0.229 at the end)
+// the normal of the face on the other side of the edge of h (zero at the border: no fold)
+template <class Kernel, class PolygonMesh, class OutputVpm>
+typename Kernel::Vector_3 normal_beyond(const PolygonMesh& out, const OutputVpm& vpm,
+                                        typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h)
+{
+  typedef typename Kernel::Vector_3 Vector;
+  const auto o = opposite(h, out);
+  if(CGAL::is_border(o, out)) return Vector(0, 0, 0);
+  const auto& a = get(vpm, source(o, out));
+  return Kernel().construct_cross_product_vector_3_object()(Vector(a, get(vpm, target(o, out))),
+                                                            Vector(a, get(vpm, target(next(o, out), out))));
+}
+
+// is a triangle whose normal goes from n_old to n_new, next to one of normal m, folded onto it
+// (more than 150 degrees apart) when it was not before?
+template <class Kernel>
+bool folds_onto(const typename Kernel::Vector_3& n_old, const typename Kernel::Vector_3& n_new,
+                const typename Kernel::Vector_3& m_old, const typename Kernel::Vector_3& m_new)
+{
+  const double fold = -0.866;   // cos 150 degrees
+  return cosine_between<Kernel>(n_new, m_new) < fold && !(cosine_between<Kernel>(n_old, m_old) < fold);
+}
+
+// does moving the vertex v of `out` from `old` to p fold its star onto the surface around it:
+// does a triangle of the star end more than 150 degrees from a neighbour (across a spoke or a
+// rim edge) where it was not before?  keeps_facing() sees each triangle alone, so a triangle
+// may tilt by almost 90 degrees and close onto the face beyond its rim (seen on casting ->
+// 1,610 seed 11: three triangles turned 172-177 degrees by relaxation steps next to samples the
+// repair added, Q 0.229 at the end).  (v's own position in `vpm` is not read.)
 template <class Kernel, class PolygonMesh, class OutputVpm>
 bool folds_onto_neighbours(const PolygonMesh& out, const OutputVpm& vpm,
                            typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
@@ -127,26 +150,37 @@ bool folds_onto_neighbours(const PolygonMesh& out, const OutputVpm& vpm,
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename Kernel::Vector_3 Vector;
   auto cross = Kernel().construct_cross_product_vector_3_object();
-  const double fold = -0.866;   // cos 150 degrees
   for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
+    if(CGAL::is_border(h, out)) continue;
     // the star's triangle (a, v, b), then the one after it around v, (b, v, c)
     const halfedge_descriptor spoke = next(h, out), rim = next(spoke, out);   // v -> b, b -> a
     const auto& a = get(vpm, source(h, out));
     const auto& b = get(vpm, target(spoke, out));
     const Vector n_old = cross(Vector(a, old), Vector(a, b)), n_new = cross(Vector(a, p), Vector(a, b));
-    if(!CGAL::is_border_edge(rim, out)) {
-      const auto& x = get(vpm, target(next(opposite(rim, out), out), out));
-      const Vector beyond = cross(Vector(a, b), Vector(a, x));   // the face (b, a, x) does not move
-      if(cosine_between<Kernel>(n_new, beyond) < fold && !(cosine_between<Kernel>(n_old, beyond) < fold)) return true;
-    }
+    const Vector beyond = normal_beyond<Kernel>(out, vpm, rim);   // (that face does not move)
+    if(folds_onto<Kernel>(n_old, n_new, beyond, beyond)) return true;
     const halfedge_descriptor back = opposite(spoke, out);   // b -> v
     if(!CGAL::is_border(back, out)) {
       const auto& c = get(vpm, target(next(back, out), out));
-      const Vector m_old = cross(Vector(b, old), Vector(b, c)), m_new = cross(Vector(b, p), Vector(b, c));
-      if(cosine_between<Kernel>(n_new, m_new) < fold && !(cosine_between<Kernel>(n_old, m_old) < fold)) return true;
+      if(folds_onto<Kernel>(n_old, n_new, cross(Vector(b, old), Vector(b, c)), cross(Vector(b, p), Vector(b, c)))) return true;
     }
   }
   return false;
+}
+
+// may the vertex v of `out` move from `old` to p: no triangle of its star turns over
+// (keeps_facing()) and none folds onto a neighbour (folds_onto_neighbours())?  The guard of the
+// local moves after the extraction
+template <class Kernel, class PolygonMesh, class OutputVpm>
+bool star_stays_unfolded(const PolygonMesh& out, const OutputVpm& vpm,
+                         typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
+                         const typename Kernel::Point_3& old, const typename Kernel::Point_3& p)
+{
+  for(auto h : CGAL::halfedges_around_target(v, out)) {
+    if(CGAL::is_border(h, out)) continue;
+    if(!keeps_facing<Kernel>(get(vpm, source(h, out)), get(vpm, target(next(h, out), out)), old, p)) return false;
+  }
+  return !folds_onto_neighbours<Kernel>(out, vpm, v, old, p);
 }
 
 // the worst target_score() of the triangles around the vertex v of `out` with v at p
@@ -162,7 +196,10 @@ double worst_star_score(const PolygonMesh& out, const OutputVpm& vpm,
 
 // the worst target_score() of the triangles around v with v moved from `old` to p, or -1 when
 // the move is refused: it turns a triangle over, or leaves `old` farther than
-// sqrt(allowed_gap2) from the new star (the guards of the local searches on the input)
+// sqrt(allowed_gap2) from the new star (the guards of the local searches on the input).  No
+// fold guard here (folds_onto_neighbours()): these searches raise the worst triangles, and at
+// Laurana50k's border that needed a fold (-> 2,000, seeds 1, 2, 4: Q 0.34 with the fold, 0.09
+// with the guard)
 template <class Kernel, class PolygonMesh, class OutputVpm>
 double moved_star_score(const PolygonMesh& out, const OutputVpm& vpm,
                         typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
@@ -451,7 +488,8 @@ public:
    * input face of the best point so far, `closest_point_near()`: on bunny00 -> 2,000 the sweep
    * took 71 ms with the search tree's projections, 31 ms so, the output's figures equal to 4
    * digits).  A trial point is
-   * refused when it turns an incident triangle over, lies farther than `max_jump` mean incident
+   * refused when it turns an incident triangle over or folds one onto a neighbour
+   * (folds_onto_neighbours()), lies farther than `max_jump` mean incident
    * edges from the start, leaves the start more than `fidelity` mean edges away from the new
    * star, or brings the worst `target_score()` of the star under the smaller of its start
    * value and `floor`.  Vertices at a crease or a tip (an incident triangle's normal more than
@@ -514,7 +552,7 @@ public:
           spread += CGAL::square(std::sqrt(CGAL::to_double(CGAL::squared_distance(a, p))) / mean_length - 1);
         }
         objective = quality - length_weight * spread;
-        if(!(objective > must_beat)) return false;
+        if(!(objective > must_beat) || folds_onto_neighbours<Kernel>(out, vpm_out, v, old, p)) return false;
         // the old position within `fidelity` mean edges of the new star
         const double allowed_gap = CGAL::square(fidelity * mean_edge);
         for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
@@ -567,10 +605,13 @@ public:
    * a move that would fold the star, and here also one that would leave the star farther than
    * `fidelity` mean incident edges from where the vertex was before the sweep (a point of the
    * input): without that guard the sweep cut tips (armadillo -> 2,000: Hausdorff distance
-   * 1.031 % -> 1.162 % of the diagonal; with it 1.040 %).  The moved vertices go to the nearest
-   * input point found by a walk over the input from the face of their start (they stay on its
-   * sheet), or back to the start if that would turn a triangle of the star over, or stay where
-   * the sweep put them if both would (not seen on the inputs measured).  Border vertices stay.
+   * 1.031 % -> 1.162 % of the diagonal; with it 1.040 %), or one that would fold a triangle onto
+   * a neighbour (folds_onto_neighbours(): boot -> 2,110 seed 11 kept a fold and Qmin 0.038
+   * without it, 0.465 with it).  The moved vertices go to the nearest input point found by a
+   * walk over the input from the face of their start (they stay on its sheet), unless that
+   * would turn a triangle of the star over or fold one onto a neighbour, and then back to the
+   * start if that would not turn one over, or stay where the sweep put them (not seen on the
+   * inputs measured).  Border vertices stay.
    * Sequential and deterministic.  Returns the number of vertices moved.
    */
   template <class PolygonMesh, class OutputVpm>
@@ -580,8 +621,9 @@ public:
     typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
     auto start = get(CGAL::dynamic_vertex_property_t<Point>(), out);
     for(vertex_descriptor v : vertices(out)) put(start, v, get(vpm_out, v));
-    auto within_fidelity = [&](vertex_descriptor v, const Point&, const Point&) {
-      const Point& p = get(vpm_out, v);   // (the new place: CGAL asks once it is written)
+    auto within_fidelity = [&](vertex_descriptor v, const Point& from, const Point& p) {
+      // (CGAL asks once the new place p is written; a fold onto a neighbour is refused too)
+      if(folds_onto_neighbours<Kernel>(out, vpm_out, v, from, p)) return false;
       double gap = std::numeric_limits<double>::infinity(), edge_sum = 0;
       std::size_t degree = 0;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, out)) {
@@ -611,7 +653,7 @@ public:
       // (by a walk over the input from the face of its start: it stays on that sheet)
       input_face at = m_tree.closest_point_and_primitive(from).second;
       const Point onto = closest_point_near(now, at, true);
-      if(keeps_orientation(onto))
+      if(keeps_orientation(onto) && !folds_onto_neighbours<Kernel>(out, vpm_out, v, from, onto))
         put(vpm_out, v, onto);
       else if(keeps_orientation(from)) {
         put(vpm_out, v, from);
