@@ -1292,14 +1292,23 @@ std::size_t number_of_folds(const Mesh& out)
 
 typedef SMGD::internal::Projected_relaxation<Mesh, boost::property_map<Mesh, CGAL::vertex_point_t>::const_type, K> Relaxation;
 
-// the raw output of m -> `vertices` with `seed`, then the library's three rounds of valence flips
-// and relaxation steps (without the undoing of flips that make the output intersect itself);
-// the number_of_folds() before and after each step go to `folds_around_steps` if given
-Mesh after_the_relaxation_rounds(const Mesh& m, const Relaxation& relaxation, std::size_t vertices, unsigned seed,
+// a run of the simplification: CGAL's mesh `mesh` to `vertices` with `seed`
+struct Run_case
+{
+  const char* mesh;
+  std::size_t vertices;
+  unsigned seed;
+  std::string name() const { return std::string(mesh) + " -> " + std::to_string(vertices) + " seed " + std::to_string(seed); }
+};
+
+// the raw output of the run c on m, then the library's three rounds of valence flips and
+// relaxation steps (without the undoing of flips that make the output intersect itself); the
+// number_of_folds() before and after each step go to `folds_around_steps` if given
+Mesh after_the_relaxation_rounds(const Run_case& c, const Mesh& m, const Relaxation& relaxation,
                                  std::vector<std::pair<std::size_t, std::size_t> >* folds_around_steps = nullptr)
 {
   Mesh out;
-  SMGD::isotropic_simplification(m, out, P::number_of_vertices(vertices).random_seed(seed).number_of_relaxation_steps(std::size_t(0)));
+  SMGD::isotropic_simplification(m, out, P::number_of_vertices(c.vertices).random_seed(c.seed).number_of_relaxation_steps(std::size_t(0)));
   auto vpm = get(CGAL::vertex_point, out);
   for(int k = 0; k < 3; ++k) {
     SMGD::internal::valence_flips(out, vpm, 10, K(), [&relaxation](const Point& p) {
@@ -1321,13 +1330,12 @@ Mesh after_the_relaxation_rounds(const Mesh& m, const Relaxation& relaxation, st
 // undoing of flips that make the output intersect itself), from the raw output
 TEST(Output_optimisation, relaxation_steps_fold_no_triangle_onto_a_neighbour)
 {
-  struct Case { const char* mesh; std::size_t vertices; unsigned seed; };
-  for(const Case c : {Case{"elephant", 600, 3u}, Case{"elephant", 1000, 2u}, Case{"cow", 2000, 1u}}) {
-    SCOPED_TRACE(std::string(c.mesh) + " -> " + std::to_string(c.vertices));
+  for(const Run_case c : {Run_case{"elephant", 600, 3u}, Run_case{"elephant", 1000, 2u}, Run_case{"cow", 2000, 1u}}) {
+    SCOPED_TRACE(c.name());
     const Mesh& m = cached_mesh(c.mesh);
     const Relaxation relaxation(m, get(CGAL::vertex_point, m));
     std::vector<std::pair<std::size_t, std::size_t> > folds;
-    after_the_relaxation_rounds(m, relaxation, c.vertices, c.seed, &folds);
+    after_the_relaxation_rounds(c, m, relaxation, &folds);
     ASSERT_EQ(folds.size(), 3u);
     for(int k = 0; k < 3; ++k) EXPECT_LE(folds[k].second, folds[k].first) << "step " << k;
   }
@@ -1376,12 +1384,11 @@ TEST(Fold_guards, a_move_may_not_fold_a_triangle_onto_its_neighbour)
 // handle -> 500 seed 2 0 -> 1; with it 0, 4 and 0
 TEST(Output_optimisation, the_umbrella_sweep_folds_no_triangle_onto_a_neighbour)
 {
-  struct Case { const char* mesh; std::size_t vertices; unsigned seed; };
-  for(const Case c : {Case{"bunny00", 300, 1u}, Case{"cow", 300, 1u}, Case{"handle", 500, 2u}}) {
-    SCOPED_TRACE(std::string(c.mesh) + " -> " + std::to_string(c.vertices));
+  for(const Run_case c : {Run_case{"bunny00", 300, 1u}, Run_case{"cow", 300, 1u}, Run_case{"handle", 500, 2u}}) {
+    SCOPED_TRACE(c.name());
     const Mesh& m = cached_mesh(c.mesh);
     const Relaxation relaxation(m, get(CGAL::vertex_point, m));
-    Mesh out = after_the_relaxation_rounds(m, relaxation, c.vertices, c.seed);
+    Mesh out = after_the_relaxation_rounds(c, m, relaxation);
     const std::size_t before = number_of_folds(out);
     EXPECT_GT(relaxation.umbrella_relaxation(out, get(CGAL::vertex_point, out), 10, 0.05), 0u);
     EXPECT_LE(number_of_folds(out), before);
