@@ -1395,10 +1395,11 @@ TEST(Output_optimisation, the_umbrella_sweep_folds_no_triangle_onto_a_neighbour)
   }
 }
 
-// The fit to the input and the peaks pass refuse the moves that fold a triangle onto a
-// neighbour (internal::star_stays_unfolded()): on armadillo -> 2,077 seed 8 such a fold at an
-// ear tip was left with a thin triangle, Qmin 0.574 (session 25); with the guard 0.631
-TEST(Output_optimisation, the_fit_folds_no_triangle_onto_a_neighbour_at_an_ear_tip)
+// The peaks pass (and the fit) refuse the moves that fold a triangle onto a neighbour
+// (internal::star_stays_unfolded()): on armadillo -> 2,077 seed 8 such a fold at an ear tip was
+// left with a thin triangle, Qmin 0.574 (session 25, and with the peaks pass's guard alone
+// switched off); with the guard 0.631
+TEST(Output_optimisation, the_peaks_pass_folds_no_triangle_onto_a_neighbour_at_an_ear_tip)
 {
   const Mesh& m = cached_mesh("armadillo");
   Mesh out;

@@ -83,10 +83,9 @@ std::size_t undo_intersecting_moves(PolygonMesh& out, const OutputVpm& vpm,
  * sample (`start`, per point): the nearest face of that vertex's star, then across edges while
  * a neighbour face is nearer.  Unlike a closest-point search this cannot match a point to
  * another sheet of a thin part.  A move is refused when it turns an incident triangle over or
- * folds one onto a neighbour (star_stays_unfolded(); with this and the same guard in
- * lower_deviation_peaks(), armadillo -> 2,077 seed 8 ends at Qmin 0.631, where a fold at an ear
- * tip left 0.574), or brings the worst `target_score()` of the vertex's star under the smaller
- * of its start value and `floor`, and then half and a quarter of the offset are tried; border
+ * folds one onto a neighbour (star_stays_unfolded(), as in lower_deviation_peaks(), where that
+ * guard mends armadillo -> 2,077 seed 8), or brings the worst `target_score()` of the vertex's
+ * star under the smaller of its start value and `floor`, and then half and a quarter of the offset are tried; border
  * vertices stay.
  * Vertices of faces that then intersect another face go back (the output is checked with
  * PMP::self_intersections, at most 4 rounds).  The matching runs on `threads` threads, the
